@@ -21,6 +21,7 @@ check the two against each other.
 from __future__ import annotations
 
 import math
+import unicodedata
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -29,7 +30,9 @@ from typing import Any, Literal
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .errors import InvalidDHTable, SpecFileError
+from .errors import InvalidDHTable
+from .safety import describe_path, load_yaml, quote, read_text
+from .safety.budget import require_count
 from .spatial import (
     FloatArray,
     matrix_to_rpy,
@@ -147,16 +150,24 @@ class DHLink:
     def __post_init__(self) -> None:
         if self.joint not in JOINT_TYPES:
             raise InvalidDHTable(
-                f"unknown joint type {self.joint!r} (valid: {', '.join(JOINT_TYPES)})"
+                f"unknown joint type {quote(self.joint)} (valid: {', '.join(JOINT_TYPES)})"
             )
         for key in ("alpha", "a", "d", "theta", "lower", "upper", "velocity", "effort"):
             value = getattr(self, key)
             if value is None:
                 continue
             if isinstance(value, bool) or not isinstance(value, (int, float, np.floating)):
-                raise InvalidDHTable(f"{key}: expected a number, got {value!r}")
+                raise InvalidDHTable(f"{key}: expected a number, got {quote(value)}")
             if not math.isfinite(value):
-                raise InvalidDHTable(f"{key}: must be finite, got {value!r}")
+                raise InvalidDHTable(f"{key}: must be finite, got {quote(value)}")
+            is_length = key in ("a", "d") or (
+                key in ("lower", "upper", "velocity") and self.joint == "prismatic"
+            )
+            if is_length and abs(value) > MAX_LENGTH:
+                raise InvalidDHTable(
+                    f"{key}: {value:g} m is beyond ±{MAX_LENGTH:g} m (a length in other units? "
+                    "set units.length)"
+                )
             object.__setattr__(self, key, float(value))
         if self.joint == "revolute":
             if self.lower is None:
@@ -184,12 +195,31 @@ class DHLink:
         return self.theta, self.d + q
 
 
+#: Largest length a table may hold [m]: beyond it a unit was almost surely forgotten, and the
+#: generated geometry (volumes, inertias) would overflow.
+MAX_LENGTH = 1e4
+#: Characters of a table's description at most.
+MAX_DESCRIPTION = 20_000
+#: Characters of a robot's or joint's name at most.
+MAX_NAME = 200
+
+
+def _check_name(text: str, what: str) -> None:
+    """A name that stays one line in every message and one token in every file."""
+    if len(text) > MAX_NAME:
+        raise InvalidDHTable(f"{what}: {len(text):,} characters, more than {MAX_NAME} allowed")
+    if any(unicodedata.category(ch).startswith("C") for ch in text):
+        raise InvalidDHTable(f"{what} {quote(text)}: control characters are not allowed")
+
+
 def _pose(T: ArrayLike | None) -> FloatArray:
     if T is None:
         return np.eye(4)
     T = np.asarray(T, dtype=float)
     if T.shape != (4, 4) or not np.all(np.isfinite(T)):
         raise InvalidDHTable("base/tool transform must be a finite 4×4 matrix")
+    if np.any(np.abs(T[:3, 3]) > MAX_LENGTH):
+        raise InvalidDHTable(f"base/tool transform: translation beyond ±{MAX_LENGTH:g} m")
     if not np.allclose(T[3], (0.0, 0.0, 0.0, 1.0)) or not np.allclose(
         T[:3, :3] @ T[:3, :3].T, np.eye(3), atol=1e-9
     ):
@@ -222,19 +252,30 @@ class DHTable:
     def __post_init__(self) -> None:
         if self.convention not in CONVENTIONS:
             raise InvalidDHTable(
-                f"unknown convention {self.convention!r} (valid: {', '.join(CONVENTIONS)})"
+                f"unknown convention {quote(self.convention)} (valid: {', '.join(CONVENTIONS)})"
             )
         links = tuple(self.links)
         if not links:
             raise InvalidDHTable("a D-H table needs at least one link")
+        require_count(len(links), "links in the D-H table", "joints")
         for i, link in enumerate(links):
             if not isinstance(link, DHLink):
                 raise InvalidDHTable(f"links[{i}] is not a DHLink")
         names = self.joint_names_of(links)
         if len(set(names)) != len(names):
-            raise InvalidDHTable(f"joint names must be unique, got {names}")
+            duplicated = next(n for n in names if names.count(n) > 1)
+            raise InvalidDHTable(f"joint names must be unique, {quote(duplicated)} is repeated")
         if not self.name or not isinstance(self.name, str):
             raise InvalidDHTable("name must be a non-empty string")
+        for what, text in (("name", self.name), *(("joint name", n) for n in names)):
+            _check_name(text, what)
+        if not isinstance(self.description, str):
+            raise InvalidDHTable("description must be a string")
+        if len(self.description) > MAX_DESCRIPTION:
+            raise InvalidDHTable(
+                f"description: {len(self.description):,} characters, more than the "
+                f"{MAX_DESCRIPTION:,} allowed"
+            )
         object.__setattr__(self, "links", links)
         object.__setattr__(self, "base", _pose(self.base))
         object.__setattr__(self, "tool", _pose(self.tool))
@@ -327,7 +368,7 @@ class DHTable:
         """
         if convention not in CONVENTIONS:
             raise InvalidDHTable(
-                f"unknown convention {convention!r} (valid: {', '.join(CONVENTIONS)})"
+                f"unknown convention {quote(convention)} (valid: {', '.join(CONVENTIONS)})"
             )
         if convention == self.convention:
             return self
@@ -403,7 +444,7 @@ class DHTable:
             shown as ``θ1``/``d2`` plus its offset.
         """
         if angle_unit not in ANGLE_UNITS:
-            raise InvalidDHTable(f"unknown angle unit {angle_unit!r} (valid: deg, rad)")
+            raise InvalidDHTable(f"unknown angle unit {quote(angle_unit)} (valid: deg, rad)")
         k = 1.0 / ANGLE_UNITS[angle_unit]
         au = "°" if angle_unit == "deg" else " rad"
 
@@ -489,10 +530,10 @@ _TOP_KEYS = {"name", "convention", "units", "links", "tool", "base", "descriptio
 
 def _number(value: Any, where: str) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise InvalidDHTable(f"{where}: expected a number, got {value!r}")
+        raise InvalidDHTable(f"{where}: expected a number, got {quote(value)}")
     value = float(value)
     if not math.isfinite(value):
-        raise InvalidDHTable(f"{where}: must be finite, got {value!r}")
+        raise InvalidDHTable(f"{where}: must be finite, got {quote(value)}")
     return value
 
 
@@ -501,7 +542,8 @@ def _pose_from_dict(spec: Any, where: str, length: float, angle: float) -> Float
         raise InvalidDHTable(f"{where}: expected a mapping with 'xyz' and/or 'rpy'")
     unknown = set(spec) - {"xyz", "rpy"}
     if unknown:
-        raise InvalidDHTable(f"{where}: unknown field {sorted(unknown)[0]!r} (valid: xyz, rpy)")
+        first = quote(sorted(unknown, key=str)[0])
+        raise InvalidDHTable(f"{where}: unknown field {first} (valid: xyz, rpy)")
     parts = {}
     for key in ("xyz", "rpy"):
         value = spec.get(key, [0.0, 0.0, 0.0])
@@ -547,7 +589,7 @@ def table_from_dict(spec: Mapping[str, Any], source: str = "table") -> DHTable:
     unknown = set(spec) - _TOP_KEYS
     if unknown:
         raise InvalidDHTable(
-            f"{source}: unknown field {sorted(unknown)[0]!r} "
+            f"{source}: unknown field {quote(sorted(unknown, key=str)[0])} "
             f"(valid: {', '.join(sorted(_TOP_KEYS))})"
         )
     for key in ("name", "convention", "links"):
@@ -558,23 +600,23 @@ def table_from_dict(spec: Mapping[str, Any], source: str = "table") -> DHTable:
         raise InvalidDHTable(f"{source}: 'units' must be a mapping like {{length: m, angle: deg}}")
     unknown = set(units) - {"length", "angle"}
     if unknown:
-        raise InvalidDHTable(f"{source}: units: unknown field {sorted(unknown)[0]!r}")
+        raise InvalidDHTable(f"{source}: units: unknown field {quote(sorted(unknown, key=str)[0])}")
     length_unit = units.get("length", "m")
     angle_unit = units.get("angle", "rad")
     if length_unit not in LENGTH_UNITS:
         raise InvalidDHTable(
-            f"{source}: units.length: unknown unit {length_unit!r} (valid: m, cm, mm)"
+            f"{source}: units.length: unknown unit {quote(length_unit)} (valid: m, cm, mm)"
         )
     if angle_unit not in ANGLE_UNITS:
         raise InvalidDHTable(
-            f"{source}: units.angle: unknown unit {angle_unit!r} (valid: deg, rad)"
+            f"{source}: units.angle: unknown unit {quote(angle_unit)} (valid: deg, rad)"
         )
     lk, ak = LENGTH_UNITS[length_unit], ANGLE_UNITS[angle_unit]
 
     convention = spec["convention"]
     if convention not in CONVENTIONS:
         raise InvalidDHTable(
-            f"{source}: unknown convention {convention!r} (valid: {', '.join(CONVENTIONS)})"
+            f"{source}: unknown convention {quote(convention)} (valid: {', '.join(CONVENTIONS)})"
         )
     rows = spec["links"]
     if not isinstance(rows, Sequence) or isinstance(rows, str) or not rows:
@@ -587,7 +629,7 @@ def table_from_dict(spec: Mapping[str, Any], source: str = "table") -> DHTable:
         unknown = set(row) - _LINK_KEYS
         if unknown:
             raise InvalidDHTable(
-                f"{where}: unknown field {sorted(unknown)[0]!r} "
+                f"{where}: unknown field {quote(sorted(unknown, key=str)[0])} "
                 f"(valid: {', '.join(sorted(_LINK_KEYS))})"
             )
         joint = row.get("joint")
@@ -595,7 +637,7 @@ def table_from_dict(spec: Mapping[str, Any], source: str = "table") -> DHTable:
             raise InvalidDHTable(f"{where}: missing field 'joint'")
         if joint not in JOINT_TYPES:
             raise InvalidDHTable(
-                f"{where}: unknown joint type {joint!r} (valid: {', '.join(JOINT_TYPES)})"
+                f"{where}: unknown joint type {quote(joint)} (valid: {', '.join(JOINT_TYPES)})"
             )
         values: dict[str, Any] = {"joint": joint}
         for key in ("alpha", "a", "d", "theta"):
@@ -646,27 +688,9 @@ def load_table(path: str | Path) -> DHTable:
         SpecFileError: the file is missing, unreadable or not valid YAML (with its line).
         InvalidDHTable: the YAML is valid but the table is not.
     """
-    import yaml
-
-    path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise SpecFileError(f"{path}: no such file") from None
-    except IsADirectoryError:
-        raise SpecFileError(f"{path}: is a directory, expected a YAML file") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise SpecFileError(f"{path}: cannot read file ({exc.__class__.__name__}: {exc})") from None
-    try:
-        spec = yaml.safe_load(text)
-    except yaml.MarkedYAMLError as exc:
-        mark = exc.problem_mark or exc.context_mark
-        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
-        problem = exc.problem or exc.context or "syntax error"
-        raise SpecFileError(f"{path}: YAML syntax error{where}: {problem}") from None
-    except yaml.YAMLError as exc:
-        raise SpecFileError(f"{path}: YAML error: {exc}") from None
-    return table_from_dict(spec, source=str(path))
+    text = read_text(path, "D-H table (YAML)")
+    spec = load_yaml(text, describe_path(path))
+    return table_from_dict(spec, source=describe_path(path))
 
 
 def dump_table(table: DHTable, angle_unit: str = "deg") -> str:

@@ -77,3 +77,44 @@ class OutputExists(ManipError, FileExistsError):
 
 class FrameGraphError(ManipError):
     """A frame graph query cannot be answered (unknown frame, no path, ill-posed loop)."""
+
+
+class UnsafePath(SpecFileError):
+    """A path named by an input file (a mesh, an include) lies outside the allowed roots.
+
+    Attributes:
+        element: The element or field that named the path (e.g. ``link 'arm' visual mesh``).
+        path: The path as written in the file.
+        roots: The folders that reads are confined to.
+    """
+
+    def __init__(self, message: str, *, element: str = "", path: str = "", roots=()) -> None:
+        super().__init__(message)
+        self.element = element
+        self.path = path
+        self.roots = tuple(roots)
+
+
+class OutputError(ManipError):
+    """An output cannot be written (no space, read-only, a path through a file, a concurrent
+    writer); nothing the user had is changed."""
+
+
+class ResourceLimitExceeded(InvalidInput):
+    """A request would need more memory or work than the limits in force allow.
+
+    Attributes:
+        what: The quantity that is too large (e.g. ``"singularity map"``).
+        estimate: What the request would need (bytes for memory, a count otherwise).
+        limit: The limit in force, in the same unit.
+        option: The command-line option (or Python setting) that raises the limit.
+    """
+
+    def __init__(
+        self, message: str, *, what: str, estimate: float, limit: float, option: str
+    ) -> None:
+        super().__init__(message)
+        self.what = what
+        self.estimate = estimate
+        self.limit = limit
+        self.option = option

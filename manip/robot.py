@@ -27,6 +27,7 @@ from .errors import (
     SpecFileError,
     URDFError,
 )
+from .safety import confine, describe_path, first_line, native_stderr_captured, real
 from .spatial import FloatArray
 from .urdf_writer import URDFOptions, urdf_string
 
@@ -62,6 +63,9 @@ class Robot:
         urdf_path: The URDF file, when the model came from one.
         source: The spec that :func:`load` was given.
         description: Where the robot's numbers come from.
+        mesh_roots: The folders the model's mesh files were confined to when it was read
+            (empty for generated arms, whose geometry is primitive); the renderer reads no
+            mesh outside them.
     """
 
     name: str
@@ -75,6 +79,7 @@ class Robot:
     urdf_path: Path | None = None
     source: str = ""
     description: str = ""
+    mesh_roots: tuple[Path, ...] = ()
     _data: pin.Data | None = field(default=None, init=False, repr=False)
     #: Per-robot cache for derived evaluators (compiled batch FK, symbolic mirrors, …).
     cache: dict[Any, Any] = field(default_factory=dict, init=False, repr=False)
@@ -431,47 +436,55 @@ def from_urdf(
     *,
     tool_frame: str | None = None,
     package_dirs: list[str] | None = None,
+    mesh_roots: list[str | Path] | None = None,
     srdf: str | Path | None = None,
     configurations: Mapping[str, ArrayLike] | None = None,
     name: str | None = None,
 ) -> Robot:
     """A Robot from a URDF file, parsed by Pinocchio (meshes through coal).
 
+    The file is untrusted input: it is read and checked by :func:`manip.urdf_input.prepare_urdf`
+    first, which confines every mesh reference to the file's own folder and ``mesh_roots`` and
+    hands Pinocchio the resolved absolute paths (Pinocchio searches no folder of its own).
+
     Args:
         path: The URDF file.
         tool_frame: The tool frame; by default the first of ``tool``, ``tool0``, ``tcp``,
             ``ee_link``, ``end_effector``, ``flange`` that exists, else the model's last frame.
-        package_dirs: Where ``package://`` mesh paths resolve (the file's folder and its parent
-            are always searched).
+        package_dirs: Where ``package://NAME/...`` mesh references resolve (each must lie in an
+            allowed folder; by default the allowed folders themselves).
+        mesh_roots: Folders besides the file's own from which meshes may be read.
         srdf: An SRDF whose disabled collision pairs and group states are applied.
         configurations: Extra named configurations.
         name: The robot's name (default: the URDF's robot name).
 
     Raises:
-        SpecFileError: missing or unreadable file.
-        URDFError: Pinocchio cannot parse it.
+        SpecFileError: missing, unreadable or too large file; a missing mesh.
+        UnsafePath: a mesh outside the allowed folders.
+        URDFError: an invalid URDF (the element is named) or one Pinocchio cannot parse.
     """
+    from .urdf_input import prepare_urdf
+
     path = Path(path)
-    if not path.exists():
-        raise SpecFileError(f"{path}: no such file")
-    if not path.is_file():
-        raise SpecFileError(f"{path}: not a file")
-    try:
-        text = path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as exc:
-        raise SpecFileError(f"{path}: cannot read file ({exc})") from None
-    dirs = [str(path.parent), str(path.parent.parent), *(package_dirs or [])]
-    try:
-        model = pin.buildModelFromXML(text)
-        collision = pin.buildGeomFromUrdfString(
-            model, text, pin.GeometryType.COLLISION, package_dirs=dirs
-        )
-        visual = pin.buildGeomFromUrdfString(
-            model, text, pin.GeometryType.VISUAL, package_dirs=dirs
-        )
-    except (ValueError, RuntimeError) as exc:
-        first = str(exc).strip().splitlines()[0] if str(exc).strip() else "parse error"
-        raise URDFError(f"{path}: Pinocchio cannot parse this URDF ({first})") from None
+    prepared = prepare_urdf(path, mesh_roots=mesh_roots or (), package_dirs=package_dirs)
+    text = prepared.text
+    shown = describe_path(path)
+    with native_stderr_captured() as noise:
+        try:
+            model = pin.buildModelFromXML(text)
+            collision = pin.buildGeomFromUrdfString(
+                model, text, pin.GeometryType.COLLISION, package_dirs=[]
+            )
+            visual = pin.buildGeomFromUrdfString(
+                model, text, pin.GeometryType.VISUAL, package_dirs=[]
+            )
+        except (ValueError, RuntimeError, MemoryError) as exc:
+            failure: BaseException | None = exc
+        else:
+            failure = None
+    if failure is not None:
+        first = first_line(str(failure)) or (noise[0] if noise else "parse error")
+        raise URDFError(f"{shown}: Pinocchio cannot parse this URDF ({first})") from None
     return _finish_urdf_robot(
         model,
         collision,
@@ -481,8 +494,9 @@ def from_urdf(
         configurations,
         name or model.name,
         str(path),
-        urdf=text,
+        urdf=prepared.text,
         urdf_path=path,
+        mesh_roots=prepared.roots,
     )
 
 
@@ -499,6 +513,7 @@ def _finish_urdf_robot(
     urdf: str | None = None,
     urdf_path: Path | None = None,
     description: str = "",
+    mesh_roots: tuple[Path, ...] = (),
 ) -> Robot:
     named: dict[str, Any] = {}
     if srdf is not None:
@@ -521,6 +536,7 @@ def _finish_urdf_robot(
         urdf_path=urdf_path,
         source=source,
         description=description,
+        mesh_roots=mesh_roots,
     )
 
 
@@ -600,6 +616,10 @@ def from_example_robot_data(name: str, *, tool_frame: str | None = None) -> Robo
         {k: np.asarray(v, dtype=float) for k, v in settings.get("configurations", {}).items()}
     )
     urdf_path = Path(loader.df_path) if getattr(loader, "df_path", None) else None
+    roots = (real(loader.model_path),)
+    for geometry in (*collision.geometryObjects, *visual.geometryObjects):
+        if geometry.meshPath and Path(geometry.meshPath).suffix:
+            confine(geometry.meshPath, roots, f"erd:{name} geometry {geometry.name!r}")
     return Robot(
         name=f"erd:{name}",
         model=model,
@@ -611,10 +631,16 @@ def from_example_robot_data(name: str, *, tool_frame: str | None = None) -> Robo
         source=f"erd:{name}",
         description=f"example-robot-data robot {name!r}"
         + (f" (URDF {urdf_path.name})" if urdf_path else ""),
+        mesh_roots=roots,
     )
 
 
-def load(spec: str | Path | DHTable | Robot, *, tool_frame: str | None = None) -> Robot:
+def load(
+    spec: str | Path | DHTable | Robot,
+    *,
+    tool_frame: str | None = None,
+    mesh_roots: list[str | Path] | None = None,
+) -> Robot:
     """Load a robot from a spec.
 
     Args:
@@ -622,6 +648,7 @@ def load(spec: str | Path | DHTable | Robot, *, tool_frame: str | None = None) -
             (``.yaml``/``.yml``), a path to a URDF file (``.urdf``/``.xml``), ``erd:NAME`` for an
             example-robot-data robot, a :class:`~manip.dh.DHTable`, or a Robot (returned as is).
         tool_frame: Override the tool frame (URDF and example-robot-data robots).
+        mesh_roots: Folders besides a URDF's own from which its meshes may be read.
 
     Returns:
         The Robot.
@@ -655,7 +682,7 @@ def load(spec: str | Path | DHTable | Robot, *, tool_frame: str | None = None) -
         table = load_table(path)
         return from_dh(table, source=text)
     if suffix in (".urdf", ".xml"):
-        return from_urdf(path, tool_frame=tool_frame)
+        return from_urdf(path, tool_frame=tool_frame, mesh_roots=mesh_roots)
     if path.exists():
         raise SpecFileError(
             f"{path}: unknown robot file type {suffix or '(none)'!r} (expected .yaml, .yml, .urdf)"

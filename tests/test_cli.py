@@ -182,7 +182,7 @@ def test_bad_urdf_is_one_line(capsys, tmp_path):
     path = tmp_path / "bad.urdf"
     path.write_text("<robot name='x'><joint name='j' type='revolute'/></robot>")
     code, out, err = run(capsys, "show", str(path))
-    assert_one_line_error(code, out, err, "Pinocchio cannot parse this URDF")
+    assert_one_line_error(code, out, err, "the robot has no <link>")
 
 
 def test_urdf_writes_and_refuses_to_overwrite(capsys, tmp_path):

@@ -122,7 +122,7 @@ def test_unparsable_urdf(tmp_path):
     path.write_text(
         "<robot name='x'><link name='a'/><joint name='j' type='revolute'></joint></robot>"
     )
-    with pytest.raises(URDFError, match="Pinocchio cannot parse this URDF"):
+    with pytest.raises(URDFError, match=r"joint .j.: no <parent link=...>"):
         manip.load(str(path))
     path.write_text("not xml at all")
     with pytest.raises(URDFError):
@@ -132,7 +132,7 @@ def test_unparsable_urdf(tmp_path):
 def test_unreadable_file(tmp_path):
     path = tmp_path / "binary.yaml"
     path.write_bytes(b"\xff\xfe\x00bad")
-    with pytest.raises(SpecFileError, match="cannot read"):
+    with pytest.raises(SpecFileError, match="not UTF-8 text"):
         manip.load(str(path))
 
 

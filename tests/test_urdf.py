@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import io
 import itertools
 import math
@@ -194,9 +196,17 @@ def test_table_to_urdf_uses_yourdfpy_objects():
 def test_committed_urdf_is_current(name):
     committed = REPO / "urdf" / f"{name}.urdf"
     assert committed.exists(), f"urdf/{name}.urdf missing: run python -m manip.catalog urdf"
-    assert committed.read_text() == urdf_string(catalog.arm(name).table), (
+    # Numbers are compared to 12 significant digits: the last bits of the inertias differ
+    # between BLAS builds (summation order), which says nothing about the file being current.
+    assert _rounded(committed.read_text()) == _rounded(urdf_string(catalog.arm(name).table)), (
         f"urdf/{name}.urdf is out of date: run python -m manip.catalog urdf"
     )
+
+
+def _rounded(text: str) -> str:
+    """The text with every floating-point number rounded to 12 significant digits."""
+    number = re.compile(r"-?\d+\.\d+(?:[eE][-+]?\d+)?|-?\d+[eE][-+]?\d+")
+    return number.sub(lambda m: f"{float(m.group()) + 0.0:.11e}", text)
 
 
 def _gaps(robot, q):
