@@ -11,6 +11,13 @@ from collections.abc import Iterable
 from difflib import get_close_matches
 
 
+def _short(name: str, limit: int = 60) -> str:
+    """A name the user gave, quoted and cut to ``limit`` characters (names can be megabytes)."""
+    if not isinstance(name, str):
+        name = str(name)
+    return repr(name) if len(name) <= limit else repr(name[: limit - 1]) + "…"
+
+
 class ManipError(Exception):
     """Base class of every error raised by manip for bad input or an impossible request."""
 
@@ -40,13 +47,13 @@ class RobotNotFound(ManipError, LookupError):
 
     def __init__(self, name: str, candidates: Iterable[str], listing: str | None = None) -> None:
         candidates = sorted(candidates)
-        close = get_close_matches(name, candidates, n=3, cutoff=0.5)
+        close = get_close_matches(str(name)[:200], candidates, n=3, cutoff=0.5)
         hint = f"; did you mean {', '.join(close)}?" if close else ""
         if listing is None:
             listing = (
                 f"built-in arms: {', '.join(candidates)}; or give a .yaml/.urdf path or erd:NAME"
             )
-        super().__init__(f"unknown robot {name!r}{hint} ({listing})")
+        super().__init__(f"unknown robot {_short(name)}{hint} ({listing})")
         self.name = name
         self.candidates = candidates
         self.suggestions = close
@@ -57,9 +64,11 @@ class FrameNotFound(ManipError, KeyError):
 
     def __init__(self, name: str, valid: Iterable[str]) -> None:
         valid = list(valid)
-        close = get_close_matches(name, valid, n=3, cutoff=0.5)
+        close = get_close_matches(str(name)[:200], valid, n=3, cutoff=0.5)
         hint = f"; did you mean {', '.join(close)}?" if close else ""
-        super().__init__(f"unknown frame {name!r}{hint} (valid frames: {', '.join(valid)})")
+        super().__init__(
+            f"unknown frame {_short(name)}{hint} (valid frames: {', '.join(valid)})"
+        )
         self.name = name
         self.valid = valid
 
@@ -118,3 +127,7 @@ class ResourceLimitExceeded(InvalidInput):
         self.estimate = estimate
         self.limit = limit
         self.option = option
+
+
+class ColladaError(SpecFileError):
+    """A COLLADA mesh cannot be read by manip's own reader (the viewer's loader may still)."""

@@ -27,7 +27,7 @@ from .errors import (
     SpecFileError,
     URDFError,
 )
-from .safety import confine, describe_path, first_line, native_stderr_captured, real
+from .safety import confine, describe_path, first_line, native_stderr_captured, quote, real
 from .spatial import FloatArray
 from .urdf_writer import URDFOptions, urdf_string
 
@@ -240,6 +240,8 @@ class Robot:
             InvalidInput: wrong length or a NaN/inf value.
             JointLimitError: outside the limits with ``limits="raise"``.
         """
+        if limits not in ("warn", "raise", "ignore"):
+            raise InvalidInput(f"limits: expected 'warn', 'raise' or 'ignore', got {quote(limits)}")
         q = _as_vector(q, "q")
         if q.size != self.nq:
             raise InvalidInput(
@@ -279,16 +281,18 @@ class Robot:
 
 
 def _as_vector(values: ArrayLike, what: str) -> FloatArray:
+    if np.iscomplexobj(values):
+        raise InvalidInput(f"{what}: expected real numbers, got complex values")
     try:
         out = np.asarray(values, dtype=float)
     except (TypeError, ValueError):
-        raise InvalidInput(f"{what}: expected numbers, got {values!r}") from None
+        raise InvalidInput(f"{what}: expected numbers, got {quote(values)}") from None
     if out.ndim > 1:
         out = out.reshape(-1) if 1 in out.shape else out
     if out.ndim != 1:
         raise InvalidInput(f"{what}: expected a 1-D vector, got shape {out.shape}")
     if not np.all(np.isfinite(out)):
-        raise InvalidInput(f"{what}: must be finite (got {out.tolist()})")
+        raise InvalidInput(f"{what}: must be finite (got {quote(out.tolist())})")
     return out
 
 
@@ -668,6 +672,8 @@ def load(
     if not isinstance(spec, (str, Path)):
         raise InvalidInput(f"robot spec must be a name or a path, got {type(spec).__name__}")
     text = str(spec)
+    if not text.strip():
+        raise InvalidInput("robot spec is empty (give a built-in arm's name, a file or erd:NAME)")
     if text.startswith("erd:"):
         return from_example_robot_data(text[4:], tool_frame=tool_frame)
     if isinstance(spec, str) and spec in catalog.ARMS:
@@ -683,10 +689,13 @@ def load(
         return from_dh(table, source=text)
     if suffix in (".urdf", ".xml"):
         return from_urdf(path, tool_frame=tool_frame, mesh_roots=mesh_roots)
+    if path.is_dir():
+        raise SpecFileError(f"{describe_path(path)}: is a folder, expected a .yaml or .urdf file")
     if path.exists():
         raise SpecFileError(
-            f"{path}: unknown robot file type {suffix or '(none)'!r} (expected .yaml, .yml, .urdf)"
+            f"{describe_path(path)}: unknown robot file type {quote(suffix or '(none)')} "
+            "(expected .yaml, .yml, .urdf)"
         )
     if "/" in text or "\\" in text or suffix:
-        raise SpecFileError(f"{path}: no such file")
+        raise SpecFileError(f"{describe_path(path)}: no such file")
     raise RobotNotFound(text, list(catalog.ARMS))

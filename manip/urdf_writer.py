@@ -59,10 +59,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pinocchio as pin
-import yourdfpy
+
+if TYPE_CHECKING:
+    import yourdfpy
 
 from .dh import DHTable
 from .spatial import FloatArray
@@ -129,6 +132,8 @@ class _Shape:
     material: str
 
     def geometry(self) -> yourdfpy.Geometry:
+        import yourdfpy
+
         if self.kind == "cylinder":
             return yourdfpy.Geometry(cylinder=yourdfpy.Cylinder(*self.dims))
         if self.kind == "box":
@@ -668,6 +673,8 @@ class _Layout:
 
 # ---------------------------------------------------------------------- URDF
 def _link(name: str, shapes: list[_Shape], density: float) -> yourdfpy.Link:
+    import yourdfpy
+
     visuals, collisions = [], []
     total: pin.Inertia | None = None
     for k, shape in enumerate(shapes):
@@ -696,6 +703,8 @@ def _link(name: str, shapes: list[_Shape], density: float) -> yourdfpy.Link:
 
 
 def _fixed(name: str, parent: str, child: str, origin: FloatArray) -> yourdfpy.Joint:
+    import yourdfpy
+
     return yourdfpy.Joint(name=name, type="fixed", parent=parent, child=child, origin=origin)
 
 
@@ -709,6 +718,8 @@ def table_to_urdf(table: DHTable, options: URDFOptions | None = None) -> yourdfp
     Returns:
         A :class:`yourdfpy.URDF` (no scene graph built); ``urdf_string`` writes its XML.
     """
+    import yourdfpy
+
     options = options or URDFOptions()
     layout = _Layout(table, options.radius_for(table), options)
     density = options.density

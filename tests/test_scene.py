@@ -24,11 +24,11 @@ import pytest
 from chromium import Chromium, find_chromium
 
 import manip
-from manip.cli import _Parser, _run
+from manip.cli import main
 from manip.errors import InvalidInput
 from manip.kinematics import dh_frame_poses, fk
 from manip.report import ReportOptions, write_report
-from manip.scene import Scene, add_scene_parser, read_scene_commands, trajectory_samples
+from manip.scene import Scene, read_scene_commands, trajectory_samples
 from manip.scene.collada import read_collada
 from manip.scene.geometry import geometry_parts
 from manip.singularity import ellipsoids, nearest_singularity
@@ -455,10 +455,7 @@ def test_report_writes_and_links_its_scene(tmp_path):
 
 
 def run_cli(argv):
-    parser = _Parser(prog="manip")
-    sub = parser.add_subparsers(dest="command", parser_class=_Parser)
-    add_scene_parser(sub)
-    return _run(parser.parse_args(argv))
+    return main(argv)
 
 
 def test_cli_scene(tmp_path, capsys):
@@ -498,7 +495,7 @@ def test_cli_scene(tmp_path, capsys):
     bad = tmp_path / "bad.json"
     bad.write_text("{")
     assert run_cli(["scene", "puma560", "--trajectory", str(bad), "-o", str(out), "--force"]) == 2
-    assert "not JSON" in capsys.readouterr().err
+    assert "JSON error at line 1" in capsys.readouterr().err
 
 
 # ---------------------------------------------------------------------- browser

@@ -19,8 +19,9 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import InvalidInput, OutputExists
+from ..errors import InvalidInput
 from ..robot import Robot
+from ..safety import atomic_dir, check_output_dir, safe_filename
 
 SCHEMA_ID = "manip-report/1"
 SCHEMA_PATH = Path(__file__).with_name("schema.json")
@@ -201,7 +202,7 @@ def build_report(robot: Robot, options: ReportOptions | None = None) -> Report:
 
     options = options or ReportOptions()
     task = options.task or default_task(robot)
-    urdf_file = f"{robot.name.replace(':', '_')}.urdf" if (robot.urdf or robot.urdf_path) else None
+    urdf_file = safe_filename(robot.name, ".urdf") if (robot.urdf or robot.urdf_path) else None
     figures: dict[str, bytes] = {}
     captions: list[dict[str, str]] = []
 
@@ -448,7 +449,9 @@ def write_report(
 
     Args:
         robot: The robot.
-        out_dir: Output folder (created if missing).
+        out_dir: Output folder (created if missing). Everything is written into a temporary
+            sibling first and moved in when complete (:func:`manip.safety.atomic_dir`): an
+            interrupted or failed run leaves no half report and no empty folder.
         options: Settings.
         force: Write into a folder that is not empty (files of the same names are replaced,
             others are left alone).
@@ -461,21 +464,17 @@ def write_report(
     Raises:
         OutputExists: ``out_dir`` is not empty and ``force`` is false, or is a file.
     """
-    out = Path(out_dir)
-    if out.exists() and not out.is_dir():
-        raise OutputExists(f"{out}: exists and is not a folder")
-    if out.exists() and any(out.iterdir()) and not force:
-        raise OutputExists(f"{out}: folder is not empty; use --force to write into it")
+    out = check_output_dir(out_dir, force=force)
     report = build_report(robot, options)
     html = render_html(report, SCENE_FILE if scene else None)
-    out.mkdir(parents=True, exist_ok=True)
-    if scene:
-        write_scene(robot, report, out / SCENE_FILE)
-    (out / "report.json").write_text(report.json_text(), encoding="utf-8")
-    (out / "index.html").write_text(html, encoding="utf-8")
-    urdf_file = report.data["robot"]["urdf_file"]
-    if urdf_file and report.urdf is not None:
-        (out / urdf_file).write_text(report.urdf, encoding="utf-8")
+    with atomic_dir(out, force=force) as folder:
+        if scene:
+            write_scene(robot, report, folder / SCENE_FILE)
+        (folder / "report.json").write_text(report.json_text(), encoding="utf-8")
+        (folder / "index.html").write_text(html, encoding="utf-8")
+        urdf_file = report.data["robot"]["urdf_file"]
+        if urdf_file and report.urdf is not None:
+            (folder / urdf_file).write_text(report.urdf, encoding="utf-8")
     return out / "index.html"
 
 

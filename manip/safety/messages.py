@@ -44,12 +44,20 @@ def quote(value: Any, limit: int = QUOTE_LENGTH) -> str:
 
 
 def first_line(text: str, limit: int = 200) -> str:
-    """The first non-empty line of a library's message, at most ``limit`` characters."""
-    for line in str(text).splitlines():
-        line = line.strip()
-        if line:
-            return line if len(line) <= limit else line[: limit - 1] + "…"
-    return ""
+    """The gist of a library's message in one line of at most ``limit`` characters.
+
+    Usually its first non-empty line; for the C++ libraries' messages (``From file: …`` /
+    ``in function: …`` / ``message: …``) the lines from ``message:`` on, which say what is
+    wrong, joined with ``; ``.
+    """
+    lines = [line.strip() for line in str(text).splitlines() if line.strip()]
+    gist = lines[0] if lines else ""
+    for k, line in enumerate(lines):
+        if line.startswith("message:"):
+            rest = [line.removeprefix("message:").strip(), *lines[k + 1 :]]
+            gist = "; ".join(ln for ln in rest if ln and not ln.startswith("Hint:"))
+            break
+    return gist if len(gist) <= limit else gist[: limit - 1] + "…"
 
 
 @contextmanager

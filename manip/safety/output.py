@@ -40,7 +40,7 @@ def check_output_file(path: str | Path, *, force: bool = False, option: str = "-
     """
     out = _as_path(path, option)
     if out.is_dir():
-        raise OutputExists(f"{describe_path(out)}: is a folder; {option} takes a file path")
+        raise OutputExists(f"{describe_path(out)}: is a folder, not a file")
     if (out.exists() or out.is_symlink()) and not force:
         raise OutputExists(f"{describe_path(out)}: exists; use --force to overwrite it")
     _check_parent(out)
@@ -59,7 +59,7 @@ def check_output_dir(path: str | Path, *, force: bool = False, option: str = "-o
     """
     out = _as_path(path, option)
     if out.exists() and not out.is_dir():
-        raise OutputExists(f"{describe_path(out)}: is a file; {option} takes a folder")
+        raise OutputExists(f"{describe_path(out)}: is a file, not a folder")
     if out.is_dir() and not force and any(out.iterdir()):
         raise OutputExists(
             f"{describe_path(out)}: folder is not empty; use --force to write into it"
@@ -82,7 +82,7 @@ def _check_parent(out: Path) -> None:
         raise OutputError(f"{describe_path(out)}: {describe_path(parent)} is a file, not a folder")
     if not parent.exists():
         raise InvalidInput(
-            f"{describe_path(out)}: output folder {describe_path(parent)} does not exist"
+            f"{describe_path(out)}: output folder does not exist ({describe_path(parent)})"
         )
 
 
@@ -118,7 +118,7 @@ def atomic_path(path: str | Path, *, force: bool = False) -> Iterator[Path]:
     """A temporary file path beside ``path``; on success it is renamed to ``path``.
 
     The caller writes the whole output to the yielded path (any library that takes a file name
-    can). On an exception (an interrupt included) the temporary is removed and ``path`` is
+    can; the temporary keeps ``path``'s suffix, for writers that choose a format by it). On an exception (an interrupt included) the temporary is removed and ``path`` is
     unchanged.
 
     Raises:
@@ -127,7 +127,9 @@ def atomic_path(path: str | Path, *, force: bool = False) -> Iterator[Path]:
     """
     out = check_output_file(path, force=force)
     with _write_errors(out):
-        fd, name = tempfile.mkstemp(prefix=f"{_TEMP_PREFIX}{out.name[:40]}.", dir=out.parent)
+        fd, name = tempfile.mkstemp(
+            prefix=f"{_TEMP_PREFIX}{out.stem[:40]}.", suffix=out.suffix[:16], dir=out.parent
+        )
         os.close(fd)
     temp = Path(name)
     try:

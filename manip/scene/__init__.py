@@ -25,14 +25,13 @@ with its meshes (10.5 MB of COLLADA, read into 6.9 MB of triangle buffers, gzip-
 the page) is 4.0 MB, written in 0.6 s and drawn after ≈ 1.2 s.
 
 The command line: ``manip scene ROBOT [--q Q…] [--deg] [--workspace N] [--ellipsoids]
-[--trajectory FILE] -o FILE.html`` (:func:`add_scene_parser`, :func:`cmd_scene`).
+[--trajectory FILE] -o FILE.html`` (:mod:`manip.cli.scene`).
 """
 
 from __future__ import annotations
 
 from typing import Any
 
-from .cli import add_scene_parser, cmd_scene
 from .options import COLOR_BY, CUTS, DRAWABLE_TASKS
 
 #: Loaded on first use: meshcat (and its IPython and zmq imports) costs ≈ 0.4 s, which the
@@ -65,8 +64,6 @@ __all__ = [
     "Legend",
     "Recorder",
     "Scene",
-    "add_scene_parser",
-    "cmd_scene",
     "load_trajectory_file",
     "read_scene_commands",
     "scene_html",

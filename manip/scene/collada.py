@@ -23,12 +23,12 @@ from pathlib import Path
 
 import numpy as np
 
+from ..errors import ColladaError, SpecFileError
+from ..safety import describe_path, parse_xml, read_bytes
+
 #: Colour of a material whose diffuse term is a texture or missing.
 DEFAULT_RGBA = (0.82, 0.82, 0.82, 1.0)
 
-
-class ColladaError(ValueError):
-    """A COLLADA file this reader cannot turn into triangles."""
 
 
 @dataclass
@@ -57,9 +57,10 @@ def read_collada(path: str | Path) -> list[MeshPart]:
         ColladaError: not COLLADA, or nothing this reader can draw.
     """
     try:
-        root = ET.parse(path).getroot()
-    except (ET.ParseError, OSError) as exc:
-        raise ColladaError(f"{path}: not readable XML ({exc})") from None
+        text = read_bytes(path, "mesh", limit_name="mesh_bytes").decode("utf-8", "replace")
+        root = parse_xml(text, describe_path(path))
+    except SpecFileError as exc:
+        raise ColladaError(str(exc)) from None
     ns = root.tag[: root.tag.index("}") + 1] if root.tag.startswith("{") else ""
     if not root.tag.endswith("COLLADA"):
         raise ColladaError(f"{path}: not a COLLADA file")

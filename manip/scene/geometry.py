@@ -12,6 +12,7 @@ intrinsic ``R_x(+90°)`` here maps one onto the other.
 from __future__ import annotations
 
 import warnings
+from collections.abc import Sequence
 from functools import lru_cache
 from pathlib import Path
 from typing import Any
@@ -22,8 +23,10 @@ import numpy as np
 import pinocchio as pin
 import umsgpack
 
+from ..errors import ColladaError
+from ..safety import confine, quote, read_bytes
 from ..spatial import FloatArray
-from .collada import ColladaError, MeshPart, read_collada
+from .collada import MeshPart, read_collada
 
 #: ``R_x(+90°)``: three.js's y axis (cylinders, cones) onto coal's z axis.
 Y_TO_Z = np.array([[1.0, 0, 0, 0], [0, 0, -1.0, 0], [0, 1.0, 0, 0], [0, 0, 0, 1.0]])
@@ -289,7 +292,10 @@ def _collada(path: str, mtime: float) -> tuple[MeshPart, ...]:
 
 # ---------------------------------------------------------------------- robot geometry
 def geometry_parts(
-    obj: pin.GeometryObject, rgba: Any | None = None, opacity: float | None = None
+    obj: pin.GeometryObject,
+    rgba: Any | None = None,
+    opacity: float | None = None,
+    roots: Sequence[Path] = (),
 ) -> list[tuple[str, Any]]:
     """The meshcat objects that draw one Pinocchio geometry object, in its own frame.
 
@@ -304,9 +310,14 @@ def geometry_parts(
         obj: The geometry object (``meshScale``, ``meshColor``, ``overrideMaterial`` apply).
         rgba: Colour replacing the object's own.
         opacity: Opacity replacing the colour's alpha.
+        roots: The folders mesh files may be read from (the robot's ``mesh_roots``); empty
+            for geometry built in Python.
 
     Returns:
         ``[(part name, object)]``; empty, with a warning, for a shape that cannot be drawn.
+
+    Raises:
+        UnsafePath: a mesh file outside ``roots``.
     """
     geom = obj.geometry
     color = obj.meshColor if rgba is None else rgba
@@ -334,7 +345,7 @@ def geometry_parts(
             T[2, 3] = z
             caps.append((name, Part(mg.Sphere(r), material, matrix=T)))
         return [("body", Part(mg.Cylinder(2 * h, r), material, matrix=Y_TO_Z)), *caps]
-    path = mesh_file(obj)
+    path = mesh_file(obj, roots)
     scale = np.diag([*np.asarray(obj.meshScale, dtype=float), 1.0])
     if path is not None:
         suffix = path.suffix.lower()
@@ -357,11 +368,11 @@ def geometry_parts(
                     for k, m in enumerate(meshes)
                 ]
             if rgba is None and opacity is None and not obj.overrideMaterial:
-                return [("mesh", MeshFileObject(path.read_text(encoding="utf-8"), scale))]
+                return [("mesh", MeshFileObject(_mesh_text(path), scale))]
         if suffix == ".stl":
-            contents: Any = umsgpack.Ext(0x12, path.read_bytes())
+            contents: Any = umsgpack.Ext(0x12, read_bytes(path, "mesh", limit_name="mesh_bytes"))
         else:
-            contents = path.read_text(encoding="utf-8")
+            contents = _mesh_text(path)
         return [("mesh", Part(MeshFileGeometry(contents, suffix[1:]), material, matrix=scale))]
     triangles = _triangles(geom)
     if triangles is not None:
@@ -375,13 +386,27 @@ def geometry_parts(
     return []
 
 
-def mesh_file(obj: pin.GeometryObject) -> Path | None:
+def mesh_file(obj: pin.GeometryObject, roots: Sequence[Path] = ()) -> Path | None:
     """The ``.dae``, ``.stl`` or ``.obj`` file a geometry object is drawn from, if any (Pinocchio
-    writes ``CYLINDER``, ``BOX``, … there for primitives)."""
+    writes ``CYLINDER``, ``BOX``, … there for primitives).
+
+    Raises:
+        UnsafePath: the file lies outside ``roots`` (when roots are given).
+    """
     if not obj.meshPath:
         return None
     path = Path(obj.meshPath)
-    return path if path.suffix.lower() in (".dae", ".stl", ".obj") and path.is_file() else None
+    if path.suffix.lower() not in (".dae", ".stl", ".obj"):
+        return None
+    if roots:
+        path = confine(path, roots, f"geometry {quote(obj.name)} mesh")
+    return path if path.is_file() else None
+
+
+def _mesh_text(path: Path) -> str:
+    """A text mesh file (COLLADA, OBJ), bounded in size."""
+    data = read_bytes(path, "mesh", limit_name="mesh_bytes")
+    return data.decode("utf-8", errors="replace")
 
 
 def _triangles(geom: Any) -> tuple[np.ndarray, np.ndarray] | None:

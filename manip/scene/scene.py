@@ -24,6 +24,7 @@ from numpy.typing import ArrayLike
 
 from ..errors import InvalidInput
 from ..robot import Robot
+from ..safety import quote, write_text
 from ..spatial import FloatArray
 from . import geometry as geo
 from .options import (
@@ -411,7 +412,10 @@ class Scene:
         if style not in ("auto", "ghost", "skeleton"):
             raise InvalidInput(f"unknown style {style!r} (valid: auto, ghost, skeleton)")
         if style == "auto":
-            meshes = any(geo.mesh_file(g) for g in self.robot.visual_model.geometryObjects)
+            meshes = any(
+                geo.mesh_file(g, self.robot.mesh_roots)
+                for g in self.robot.visual_model.geometryObjects
+            )
             style = "skeleton" if meshes else "ghost"
         rgba = _rgba(color) or SINGULAR_COLOR
         alpha = _opacity(opacity)
@@ -688,27 +692,26 @@ class Scene:
             compress=compress,
         )
 
-    def save(self, path: str | Path, *, compress: bool = True) -> Path:
-        """Write the scene as one HTML file that opens from disk, offline (an existing file is
-        replaced; the CLI refuses without ``--force``).
+    def save(self, path: str | Path, *, compress: bool = True, force: bool = True) -> Path:
+        """Write the scene as one HTML file that opens from disk, offline.
+
+        The file is written to a temporary sibling and renamed into place
+        (:func:`manip.safety.write_text`): an interrupted run leaves no half file.
 
         Args:
             path: The ``.html`` file.
             compress: Gzip the embedded command stream (see :mod:`manip.scene.recording`).
+            force: Replace an existing file (the CLI passes ``--force``).
 
         Returns:
             The path written.
 
         Raises:
-            InvalidInput: the folder does not exist or the path is a folder.
+            InvalidInput: the folder does not exist.
+            OutputExists: the path is a folder, or an existing file without ``force``.
+            OutputError: the file cannot be written.
         """
-        path = Path(path)
-        if path.is_dir():
-            raise InvalidInput(f"{path}: is a folder, not a file")
-        if not path.parent.exists():
-            raise InvalidInput(f"{path.parent}: output folder does not exist")
-        path.write_text(self.html(compress=compress), encoding="utf-8")
-        return path
+        return write_text(path, self.html(compress=compress), force=force)
 
     def show(self, visualizer: Any = None, *, zmq_url: str | None = None) -> Any:
         """Send the scene to a live MeshCat viewer.
@@ -747,7 +750,7 @@ class Scene:
         self._place(q)
         nodes: list[_Node] = []
         for i, obj in enumerate(self.robot.visual_model.geometryObjects):
-            parts = geo.geometry_parts(obj, rgba, opacity)
+            parts = geo.geometry_parts(obj, rgba, opacity, self.robot.mesh_roots)
             if not parts:
                 continue
             path = f"{root}/visuals/{_safe(obj.name)}"
@@ -916,7 +919,7 @@ def trajectory_samples(
         other = trajectory.get("robot")
         if other is not None and str(other) != robot.name:
             raise InvalidInput(
-                f"the trajectory is for robot {other!r}, the scene shows {robot.name!r}"
+                f"the trajectory is for robot {quote(other)}, the scene shows {robot.name!r}"
             )
         t, values = trajectory["t"], trajectory["q"]
         if trajectory.get("method"):
@@ -925,7 +928,7 @@ def trajectory_samples(
         other = getattr(trajectory, "robot", None)
         if isinstance(other, str) and other != robot.name:
             raise InvalidInput(
-                f"the trajectory is for robot {other!r}, the scene shows {robot.name!r}"
+                f"the trajectory is for robot {quote(other)}, the scene shows {robot.name!r}"
             )
         t, values = trajectory.t, trajectory.q
         if getattr(trajectory, "method", None):
@@ -972,21 +975,13 @@ def load_trajectory_file(path: str | Path) -> dict[str, Any]:
         SpecFileError: missing, unreadable or not JSON.
         InvalidInput: not a JSON object with ``t`` and ``q``.
     """
-    import json
+    from ..safety import describe_path, load_json, read_text
 
-    from ..errors import SpecFileError
-
-    path = Path(path)
-    if not path.is_file():
-        raise SpecFileError(f"{path}: no such file")
-    try:
-        data = json.loads(path.read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError) as exc:
-        raise SpecFileError(f"{path}: cannot read file ({exc})") from None
-    except json.JSONDecodeError as exc:
-        raise SpecFileError(f"{path}: not JSON (line {exc.lineno}: {exc.msg})") from None
+    data = load_json(read_text(path, "trajectory file (JSON)"), describe_path(path))
     if not isinstance(data, dict) or "t" not in data or "q" not in data:
-        raise InvalidInput(f"{path}: not a trajectory (a JSON object with 't' and 'q')")
+        raise InvalidInput(
+            f"{describe_path(path)}: not a trajectory (a JSON object with 't' and 'q')"
+        )
     return data
 
 

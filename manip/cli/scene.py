@@ -1,22 +1,22 @@
-"""The ``manip scene`` subcommand (wired into :mod:`manip.cli` by :func:`add_scene_parser`)."""
+"""``manip scene``: a self-contained 3-D scene of an arm (one HTML file)."""
 
 from __future__ import annotations
 
 import argparse
 import sys
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from ..errors import InvalidInput
-from .options import COLOR_BY, CUTS
+from ..scene.options import COLOR_BY, CUTS
+from .common import add_resource_options, add_robot_argument, load_robot, output_file, parse_q
 
 #: Sample positions drawn at most by ``--workspace`` (≈ 1.5 MB of the page per 100 000).
 DEFAULT_POINTS = 100_000
 
 
-def add_scene_parser(subparsers: Any) -> argparse.ArgumentParser:
+def register(subparsers: Any) -> argparse.ArgumentParser:
     """Register ``manip scene`` with its arguments on the ``manip`` subcommand parsers.
 
     Args:
@@ -32,7 +32,7 @@ def add_scene_parser(subparsers: Any) -> argparse.ArgumentParser:
         "server and no network: the arm at a configuration with its frames, and optionally its "
         "workspace, manipulability ellipsoid, nearest singularity and an animated trajectory.",
     )
-    p.add_argument("robot", metavar="ROBOT")
+    add_robot_argument(p)
     p.add_argument(
         "--q",
         nargs="+",
@@ -97,6 +97,7 @@ def add_scene_parser(subparsers: Any) -> argparse.ArgumentParser:
     p.add_argument("-o", "--output", required=True, metavar="FILE", help="output FILE.html")
     p.add_argument("--force", action="store_true", help="overwrite FILE if it exists")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
+    add_resource_options(p)
     p.set_defaults(func=cmd_scene)
     return p
 
@@ -107,21 +108,18 @@ def cmd_scene(args: argparse.Namespace) -> int:
     Raises:
         ManipError: bad input (the CLI prints it as one line and exits with status 2).
     """
-    from ..cli import _check_output, _load, _parse_q
-    from .scene import Scene, load_trajectory_file, trajectory_samples
+    from ..safety import describe_path
+    from ..scene.scene import Scene, load_trajectory_file, trajectory_samples
 
-    robot = _load(args.robot)
-    out = Path(args.output)
-    if out.suffix.lower() not in (".html", ".htm"):
-        raise InvalidInput(f"{out}: output must end in .html")
-    _check_output(out, args.force)
+    out = output_file(args.output, args.force, (".html", ".htm"))
+    robot = load_robot(args)
     if args.workspace is not None and args.workspace < 1:
         raise InvalidInput(f"--workspace: the sample count must be positive, got {args.workspace}")
     if args.points < 1:
         raise InvalidInput(f"--points must be positive, got {args.points}")
     trajectory = load_trajectory_file(args.trajectory) if args.trajectory else None
     if args.q:
-        q = _parse_q(robot, args.q, args.deg)
+        q = parse_q(robot, args.q, args.deg)
     elif trajectory is not None:
         q = trajectory_samples(robot, trajectory, 30.0, 2)[1][0]
     else:
@@ -159,9 +157,12 @@ def cmd_scene(args: argparse.Namespace) -> int:
         scene.add_singular_configurations([nearest_singularity(robot, q, seed=args.seed)])
     if trajectory is not None:
         scene.add_trajectory(trajectory)
-    scene.save(out)
+    scene.save(out, force=args.force)
     size = out.stat().st_size
-    print(f"wrote {out} ({size / 1e6:.2f} MB): {'; '.join(scene.items)}", file=sys.stderr)
+    print(
+        f"wrote {describe_path(out)} ({size / 1e6:.2f} MB): {'; '.join(scene.items)}",
+        file=sys.stderr,
+    )
     return 0
 
 

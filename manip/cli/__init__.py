@@ -1,0 +1,37 @@
+"""The ``manip`` command line.
+
+Every subcommand takes a ROBOT spec (anything :func:`manip.load` accepts). Errors a user can
+cause print one line on stderr and exit with status 2; no traceback is ever shown, not even for
+an interrupt during start-up: this module imports nothing heavy until :func:`main` runs inside
+its handler.
+
+Modules: :mod:`~manip.cli.app` (parser, errors → exit status), :mod:`~manip.cli.common`
+(shared argument handling), one module per command group (:mod:`~manip.cli.arm`,
+:mod:`~manip.cli.workspace`, :mod:`~manip.cli.scene`, :mod:`~manip.cli.traj`).
+"""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Sequence
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the ``manip`` command; returns the exit status."""
+    try:
+        from .app import run_command_line
+
+        return run_command_line(argv)
+    except KeyboardInterrupt:
+        print("manip: interrupted", file=sys.stderr)
+        return 130
+
+
+def build_parser():
+    """The ``manip`` argument parser (see :func:`manip.cli.app.build_parser`)."""
+    from .app import build_parser as build
+
+    return build()
+
+
+__all__ = ["build_parser", "main"]
