@@ -7,7 +7,6 @@ a function of a Robot; the methods here are conveniences, never a second impleme
 
 from __future__ import annotations
 
-import math
 import warnings
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -178,8 +177,10 @@ class Robot:
     def q_from_joint_values(self, values: ArrayLike) -> FloatArray:
         """A configuration from one value per degree of freedom [rad] / [m].
 
-        Identical to ``values`` for arms whose joints all have one coordinate; a continuous
-        (unbounded) revolute joint's angle θ becomes its ``(cos θ, sin θ)`` pair.
+        Identical to ``values`` for arms whose joints all have one coordinate; in general the
+        configuration reached from the neutral one by the displacement ``values``
+        (``pinocchio.integrate``): a continuous joint's angle θ becomes its ``(cos θ, sin θ)``
+        pair, a free-flyer's six values are a translation and a rotation vector.
 
         Raises:
             InvalidInput: wrong count or a non-finite value.
@@ -192,20 +193,14 @@ class Robot:
             )
         if self.nq == self.nv:
             return values
-        q = np.empty(self.nq)
-        for joint in list(self.model.joints)[1:]:
-            iq, iv = joint.idx_q, joint.idx_v
-            if joint.nq == 2 and joint.nv == 1:
-                q[iq], q[iq + 1] = np.cos(values[iv]), np.sin(values[iv])
-            else:
-                q[iq : iq + joint.nq] = values[iv : iv + joint.nv]
-        return q
+        return np.asarray(pin.integrate(self.model, pin.neutral(self.model), values), dtype=float)
 
     def joint_values(self, q: ArrayLike) -> FloatArray:
         """One value per degree of freedom from a configuration [rad] / [m].
 
-        The inverse of :meth:`q_from_joint_values`: a continuous joint's ``(cos θ, sin θ)``
-        pair becomes ``θ = atan2(sin θ, cos θ)``.
+        The inverse of :meth:`q_from_joint_values` (``pinocchio.difference`` from the neutral
+        configuration): a continuous joint's ``(cos θ, sin θ)`` pair becomes
+        ``θ = atan2(sin θ, cos θ)``.
 
         Raises:
             InvalidInput: wrong length or a non-finite value.
@@ -215,14 +210,7 @@ class Robot:
             raise InvalidInput(f"{self.name} needs {self.nq} configuration values, got {q.size}")
         if self.nq == self.nv:
             return q
-        values = np.empty(self.nv)
-        for joint in list(self.model.joints)[1:]:
-            iq, iv = joint.idx_q, joint.idx_v
-            if joint.nq == 2 and joint.nv == 1:
-                values[iv] = math.atan2(q[iq + 1], q[iq])
-            else:
-                values[iv : iv + joint.nv] = q[iq : iq + joint.nq]
-        return values
+        return np.asarray(pin.difference(self.model, pin.neutral(self.model), q), dtype=float)
 
     def check_q(self, q: ArrayLike, *, limits: str = "warn") -> FloatArray:
         """Validate a configuration at a public entry point.

@@ -48,11 +48,16 @@ def run_command_line(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     with warnings.catch_warnings():  # restores the filters and showwarning afterwards
         warnings.showwarning = _one_line_warning
-        # Our own warnings (joint limits, …) reach the user; libraries' deprecation notices
-        # are for developers, and numpy's floating-point notes are answered by our own checks.
-        for category in (DeprecationWarning, PendingDeprecationWarning, FutureWarning):
+        # Our own warnings (joint limits, …: UserWarning) reach the user; libraries'
+        # deprecation notices are for developers, and numpy's floating-point notes
+        # (RuntimeWarning: overflow, invalid value) are answered by the analyses' own checks.
+        for category in (
+            DeprecationWarning,
+            PendingDeprecationWarning,
+            FutureWarning,
+            RuntimeWarning,
+        ):
             warnings.simplefilter("ignore", category)
-        warnings.filterwarnings("ignore", category=RuntimeWarning, module="numpy")
         return run(args)
 
 

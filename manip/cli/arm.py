@@ -299,7 +299,7 @@ def cmd_ik(args: argparse.Namespace) -> int:
     if not all(math.isfinite(v) for v in (x, y, z, roll, pitch, yaw)):
         raise InvalidInput("--pose: values must be finite")
     T = transform(rpy_to_matrix(roll, pitch, yaw), [x, y, z])
-    q0 = parse_q(robot, args.q0, args.deg) if args.q0 else None
+    q0 = parse_q(robot, args.q0, args.deg, "--q0") if args.q0 else None
     options: dict[str, Any] = {}
     if args.position_only:
         options["position_only"] = True

@@ -506,7 +506,10 @@ def write_scene(robot: Robot, report: Report, path: str | Path) -> Path:
     scene = Scene(robot, title=f"{robot.name}: workspace and singularities")
     scene.add_configuration(q, name=name)
     scene.add_workspace(ws, color_by="manipulability", cut=None if ws.planar else "y-")
-    scene.add_ellipsoids(q)
+    try:
+        scene.add_ellipsoids(q)
+    except InvalidInput:
+        pass  # the tool cannot move at q (a degenerate arm): there is no ellipsoid to draw
     nearest = [n for n in report.results.get("nearest", []) if n.success]
     if nearest:
         scene.add_singular_configurations(nearest)

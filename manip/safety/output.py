@@ -133,7 +133,8 @@ def atomic_path(path: str | Path, *, force: bool = False) -> Iterator[Path]:
         os.close(fd)
     temp = Path(name)
     try:
-        yield temp
+        with _write_errors(out):
+            yield temp
         with _write_errors(out), _interrupts_held():
             os.chmod(temp, 0o666 & ~_umask())
             if force:
@@ -199,7 +200,8 @@ def atomic_dir(path: str | Path, *, force: bool = False) -> Iterator[Path]:
     with _write_errors(out):
         temp = Path(tempfile.mkdtemp(prefix=f"{_TEMP_PREFIX}{out.name[:40]}.", dir=out.parent))
     try:
-        yield temp
+        with _write_errors(out):
+            yield temp
         with _write_errors(out), _interrupts_held():
             os.chmod(temp, 0o777 & ~_umask())
             existing = out.is_dir() and any(out.iterdir())
