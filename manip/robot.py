@@ -26,6 +26,7 @@ from .errors import (
     SpecFileError,
     URDFError,
 )
+from .model.configuration_space import ConfigurationSpace
 from .safety import confine, describe_path, first_line, native_stderr_captured, quote, real
 from .spatial import FloatArray
 from .urdf_writer import URDFOptions, urdf_string
@@ -80,6 +81,7 @@ class Robot:
     description: str = ""
     mesh_roots: tuple[Path, ...] = ()
     _data: pin.Data | None = field(default=None, init=False, repr=False)
+    _space: ConfigurationSpace | None = field(default=None, init=False, repr=False)
     #: Per-robot cache for derived evaluators (compiled batch FK, symbolic mirrors, …).
     cache: dict[Any, Any] = field(default_factory=dict, init=False, repr=False)
 
@@ -146,20 +148,17 @@ class Robot:
             self._data = self.model.createData()
         return self._data
 
+    @property
+    def space(self) -> ConfigurationSpace:
+        """The configuration space (:class:`manip.model.ConfigurationSpace`) of the model."""
+        if self._space is None or self._space.model is not self.model:
+            self._space = ConfigurationSpace(self.model)
+        return self._space
+
     def joint_types(self) -> list[str]:
-        """``"revolute"``, ``"prismatic"``, ``"continuous"`` or Pinocchio's short name per joint."""
-        kinds = []
-        for joint in list(self.model.joints)[1:]:
-            short = joint.shortname()
-            if short.startswith("JointModelRUB"):
-                kinds.append("continuous")
-            elif short.startswith(("JointModelR", "JointModelRevoluteUnaligned")):
-                kinds.append("revolute")
-            elif short.startswith(("JointModelP", "JointModelPrismaticUnaligned")):
-                kinds.append("prismatic")
-            else:
-                kinds.append(short.removeprefix("JointModel"))
-        return kinds
+        """Each joint's family: ``"revolute"``, ``"continuous"``, ``"prismatic"``, ``"planar"``,
+        ``"free_flyer"``, ``"spherical"`` or ``"translation"`` (:mod:`manip.model.joints`)."""
+        return self.space.families
 
     # ------------------------------------------------------------------ configurations
     def configuration(self, name: str) -> FloatArray:
@@ -177,10 +176,10 @@ class Robot:
     def q_from_joint_values(self, values: ArrayLike) -> FloatArray:
         """A configuration from one value per degree of freedom [rad] / [m].
 
-        Identical to ``values`` for arms whose joints all have one coordinate; in general the
-        configuration reached from the neutral one by the displacement ``values``
-        (``pinocchio.integrate``): a continuous joint's angle θ becomes its ``(cos θ, sin θ)``
-        pair, a free-flyer's six values are a translation and a rotation vector.
+        Identical to ``values`` for arms whose joints all have one coordinate; a continuous
+        joint's angle θ becomes its ``(cos θ, sin θ)`` pair, a planar base's ``(x, y, θ)`` its
+        ``(x, y, cos θ, sin θ)``, a free-flyer's position and rotation vector its position and
+        quaternion (:meth:`manip.model.ConfigurationSpace.to_q`).
 
         Raises:
             InvalidInput: wrong count or a non-finite value.
@@ -191,16 +190,13 @@ class Robot:
                 f"{self.name} has {self.nv} joints ({', '.join(self.joint_names)}), "
                 f"got {values.size} joint values"
             )
-        if self.nq == self.nv:
-            return values
-        return np.asarray(pin.integrate(self.model, pin.neutral(self.model), values), dtype=float)
+        return self.space.to_q(values)
 
     def joint_values(self, q: ArrayLike) -> FloatArray:
         """One value per degree of freedom from a configuration [rad] / [m].
 
-        The inverse of :meth:`q_from_joint_values` (``pinocchio.difference`` from the neutral
-        configuration): a continuous joint's ``(cos θ, sin θ)`` pair becomes
-        ``θ = atan2(sin θ, cos θ)``.
+        The inverse of :meth:`q_from_joint_values`: a continuous joint's ``(cos θ, sin θ)`` pair
+        becomes ``θ = atan2(sin θ, cos θ)``.
 
         Raises:
             InvalidInput: wrong length or a non-finite value.
@@ -208,9 +204,7 @@ class Robot:
         q = _as_vector(q, "q")
         if q.size != self.nq:
             raise InvalidInput(f"{self.name} needs {self.nq} configuration values, got {q.size}")
-        if self.nq == self.nv:
-            return q
-        return np.asarray(pin.difference(self.model, pin.neutral(self.model), q), dtype=float)
+        return self.space.to_values(q)
 
     def check_q(self, q: ArrayLike, *, limits: str = "warn") -> FloatArray:
         """Validate a configuration at a public entry point.
