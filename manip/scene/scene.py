@@ -23,6 +23,7 @@ from meshcat.path import Path as MeshcatPath
 from numpy.typing import ArrayLike
 
 from ..errors import InvalidInput
+from ..model.collision import obstacle_objects
 from ..robot import Robot
 from ..safety import quote, write_text
 from ..spatial import FloatArray
@@ -1203,40 +1204,8 @@ def _singular_entry(entry: Any) -> tuple[Any, list[str]]:
 
 def _obstacle_objects(robot: Robot, obstacles: Any) -> list[pin.GeometryObject]:
     """The world-fixed geometry objects of ``obstacles`` (see :meth:`Scene.add_obstacles`)."""
-    if hasattr(obstacles, "geometry_model"):
-        obstacles = obstacles.geometry_model
     own = {g.name for g in robot.collision_model.geometryObjects}
     own |= {g.name for g in robot.visual_model.geometryObjects}
-    if isinstance(obstacles, pin.GeometryModel):
-        return [g for g in obstacles.geometryObjects if g.parentJoint == 0 and g.name not in own]
-    if isinstance(obstacles, (str, bytes)) or not isinstance(obstacles, Iterable):
-        raise InvalidInput(
-            "obstacles must be a GeometryModel, a collision world, or GeometryObjects / "
-            f"(coal geometry, pose) pairs, got {type(obstacles).__name__}"
-        )
-    out = []
-    for k, item in enumerate(obstacles):
-        if isinstance(item, pin.GeometryObject):
-            if item.parentJoint != 0:
-                raise InvalidInput(
-                    f"obstacle {item.name!r} hangs on joint {item.parentJoint}: obstacles must "
-                    "be fixed in the world (joint 0)"
-                )
-            out.append(item)
-            continue
-        try:
-            shape, pose = item
-            T = np.asarray(pose.homogeneous if hasattr(pose, "homogeneous") else pose, float)
-        except (TypeError, ValueError):
-            raise InvalidInput(
-                f"obstacle {k}: expected a GeometryObject or a (coal geometry, pose) pair"
-            ) from None
-        if T.shape != (4, 4) or not np.all(np.isfinite(T)):
-            raise InvalidInput(f"obstacle {k}: the pose must be a finite 4×4 transform")
-        try:
-            out.append(pin.GeometryObject(f"obstacle_{k}", 0, pin.SE3(T), shape))
-        except Exception:  # noqa: BLE001 - Boost.Python raises ArgumentError
-            raise InvalidInput(
-                f"obstacle {k}: {type(shape).__name__} is not a coal collision geometry"
-            ) from None
-    return out
+    if hasattr(obstacles, "geometry_model"):
+        obstacles = obstacles.geometry_model
+    return obstacle_objects(obstacles, own)
