@@ -7,6 +7,7 @@ a function of a Robot; the methods here are conveniences, never a second impleme
 
 from __future__ import annotations
 
+import dataclasses
 import warnings
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -27,6 +28,7 @@ from .errors import (
     URDFError,
 )
 from .model.configuration_space import ConfigurationSpace
+from .model.context import ContextStore, KernelCache, RobotContext
 from .safety import confine, describe_path, first_line, native_stderr_captured, quote, real
 from .spatial import FloatArray
 from .urdf_writer import URDFOptions, urdf_string
@@ -43,7 +45,7 @@ LIMIT_TOLERANCE = 1e-9
 TOOL_FRAME_CANDIDATES = ("tool", "tool0", "tcp", "ee_link", "end_effector", "flange")
 
 
-@dataclass(eq=False)
+@dataclass(frozen=True, eq=False)
 class Robot:
     """A manipulator: Pinocchio model, coal geometry, tool frame and named configurations.
 
@@ -80,16 +82,16 @@ class Robot:
     source: str = ""
     description: str = ""
     mesh_roots: tuple[Path, ...] = ()
-    _data: pin.Data | None = field(default=None, init=False, repr=False)
-    _space: ConfigurationSpace | None = field(default=None, init=False, repr=False)
-    #: Per-robot cache for derived evaluators (compiled batch FK, symbolic mirrors, …).
-    cache: dict[Any, Any] = field(default_factory=dict, init=False, repr=False)
+    _store: ContextStore = field(default_factory=ContextStore, init=False, repr=False)
 
     def __post_init__(self) -> None:
         self.frame_id(self.tool_frame)  # raises FrameNotFound early
         configurations = {"zero": pin.neutral(self.model)}
         configurations.update(self.configurations)
-        self.configurations = {k: np.asarray(v, dtype=float) for k, v in configurations.items()}
+        configurations = {k: np.asarray(v, dtype=float) for k, v in configurations.items()}
+        for q in configurations.values():
+            q.setflags(write=False)
+        object.__setattr__(self, "configurations", configurations)
         for key, q in self.configurations.items():
             if q.shape != (self.model.nq,):
                 raise InvalidInput(f"configuration {key!r} has {q.size} values, expected {self.nq}")
@@ -142,18 +144,28 @@ class Robot:
         return int(self.model.getFrameId(name))
 
     @property
+    def context(self) -> RobotContext:
+        """This thread's scratch space (``pinocchio.Data``, ``GeometryData``): see
+        :mod:`manip.model.context`."""
+        return self._store.context(self.model, self.collision_model, self.visual_model)
+
+    @property
     def data(self) -> pin.Data:
-        """A scratch :class:`pinocchio.Data` owned by this robot (not thread-safe)."""
-        if self._data is None:
-            self._data = self.model.createData()
-        return self._data
+        """This thread's scratch :class:`pinocchio.Data` (each thread has its own)."""
+        return self._store.context(self.model, self.collision_model, self.visual_model).data
+
+    @property
+    def cache(self) -> KernelCache:
+        """Derived evaluators (compiled kernels, symbolic mirrors, …) shared by this process's
+        threads; dropped when the robot is pickled and rebuilt on use."""
+        return self._store.kernels
 
     @property
     def space(self) -> ConfigurationSpace:
         """The configuration space (:class:`manip.model.ConfigurationSpace`) of the model."""
-        if self._space is None or self._space.model is not self.model:
-            self._space = ConfigurationSpace(self.model)
-        return self._space
+        return self._store.kernels.get_or_build(
+            "manip.model.configuration_space", lambda: ConfigurationSpace(self.model)
+        )
 
     def joint_types(self) -> list[str]:
         """Each joint's family: ``"revolute"``, ``"continuous"``, ``"prismatic"``, ``"planar"``,
@@ -661,8 +673,7 @@ def load(
     if isinstance(spec, str) and spec in catalog.ARMS:
         robot = catalog.robot(spec)
         if tool_frame is not None:
-            robot.frame_id(tool_frame)
-            robot.tool_frame = tool_frame
+            robot = dataclasses.replace(robot, tool_frame=tool_frame)
         return robot
     path = Path(text)
     suffix = path.suffix.lower()

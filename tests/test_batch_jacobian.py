@@ -303,7 +303,9 @@ def test_pose_and_jacobian_evaluators_are_cached_separately(robots):
     Q = random_q(model, 10, seed=2)
     cache: dict = {}
     T, _ = bf.jacobian_batch(model, fid, Q, cache=cache)
-    np.testing.assert_array_equal(bf.fk_batch(model, fid, Q, cache=cache), T)
+    # Two compiled kernels (poses; poses and Jacobians): the same formulas, though the C
+    # compiler may contract them into fused multiply-adds differently (last-bit differences).
+    np.testing.assert_allclose(bf.fk_batch(model, fid, Q, cache=cache), T, rtol=0, atol=1e-15)
     kinds = sorted(ev.jacobian for ev in cache.values() if isinstance(ev, bf._Evaluator))
     assert kinds == [False, True]
     bf.jacobian_batch(model, fid, Q, cache=cache)
