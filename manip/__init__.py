@@ -21,6 +21,7 @@ from .errors import (
     InvalidDHTable,
     InvalidInput,
     JointLimitError,
+    JointLimitWarning,
     ManipError,
     RobotNotFound,
     SpecFileError,
@@ -50,7 +51,6 @@ _LAZY_NAMES = {
     "fk_batch": "kinematics",
     "frame_poses": "kinematics",
     "link_poses": "kinematics",
-    "JointLimitWarning": "robot",
     "Robot": "robot",
     "from_dh": "robot",
     "from_urdf": "robot",
@@ -78,7 +78,7 @@ if TYPE_CHECKING:
     from .dh import DHLink, DHTable, load_table, table_from_dict
     from .jacobians import jacobian, jacobian_batch, joint_torques
     from .kinematics import fk, fk_batch, frame_poses, link_poses
-    from .robot import JointLimitWarning, Robot, from_dh, from_urdf, load
+    from .robot import Robot, from_dh, from_urdf, load
 
 __all__ = [
     "DHLink",

@@ -493,14 +493,6 @@ def arm(name: str) -> CatalogArm:
     return ARMS[name]()
 
 
-def robot(name: str):  # -> Robot (import cycle avoided)
-    """A built-in arm as a :class:`~manip.robot.Robot`."""
-    from .robot import from_dh
-
-    entry = arm(name)
-    return from_dh(entry.table, configurations=entry.configurations, source=name)
-
-
 def write_urdfs(folder: str | Path) -> list[Path]:
     """Write ``<name>.urdf`` of every built-in arm into ``folder``; returns the paths."""
     from .urdf_writer import urdf_string

@@ -77,7 +77,37 @@ class FrameNotFound(ManipError, KeyError):
 
 
 class JointLimitError(InvalidInput):
-    """A configuration lies outside the joint limits where that matters."""
+    """A configuration lies outside the joint limits where that matters.
+
+    Attributes:
+        joint: The (first) joint outside its limits, by name.
+        value: Its value [rad] or [m].
+        lower: Its lower limit.
+        upper: Its upper limit.
+    """
+
+    def __init__(
+        self,
+        message: str,
+        *,
+        joint: str | None = None,
+        value: float | None = None,
+        lower: float | None = None,
+        upper: float | None = None,
+    ) -> None:
+        super().__init__(message)
+        self.joint = joint
+        self.value = value
+        self.lower = lower
+        self.upper = upper
+
+
+class ManipWarning(UserWarning):
+    """Base class of manip's warnings (the CLI prints them as one line each)."""
+
+
+class JointLimitWarning(ManipWarning):
+    """A configuration lies outside the joint limits (issued where limits do not matter)."""
 
 
 class OutputExists(ManipError, FileExistsError):
@@ -86,6 +116,10 @@ class OutputExists(ManipError, FileExistsError):
 
 class FrameGraphError(ManipError):
     """A frame graph query cannot be answered (unknown frame, no path, ill-posed loop)."""
+
+
+class TransformEquationError(FrameGraphError, InvalidInput):
+    """A transform equation does not have exactly one unknown factor (or is otherwise ill-posed)."""
 
 
 class UnsafePath(SpecFileError):

@@ -23,6 +23,7 @@ from .errors import (
     FrameNotFound,
     InvalidInput,
     JointLimitError,
+    JointLimitWarning,
     RobotNotFound,
     SpecFileError,
     URDFError,
@@ -32,11 +33,6 @@ from .model.context import ContextStore, KernelCache, RobotContext
 from .safety import confine, describe_path, first_line, native_stderr_captured, quote, real
 from .spatial import FloatArray
 from .urdf_writer import URDFOptions, urdf_string
-
-
-class JointLimitWarning(UserWarning):
-    """A configuration lies outside the joint limits (issued where limits do not matter)."""
-
 
 #: Joint limit slack [rad] or [m] below which a value counts as inside its limits.
 LIMIT_TOLERANCE = 1e-9
@@ -243,31 +239,41 @@ class Robot:
                 f"got {q.size}"
             )
         if limits != "ignore":
-            message = self.limit_violation(q)
-            if message:
+            bad = self.limit_violations(q)
+            if bad:
+                message = self._violation_message(bad)
                 if limits == "raise":
-                    raise JointLimitError(message)
+                    name, value, lower, upper = bad[0]
+                    raise JointLimitError(
+                        message, joint=name, value=value, lower=lower, upper=upper
+                    )
                 warnings.warn(message, JointLimitWarning, stacklevel=2)
         return q
 
+    def limit_violations(self, q: FloatArray) -> list[tuple[str, float, float, float]]:
+        """``(joint name, value, lower, upper)`` of every limited coordinate outside its limits
+        (by more than :data:`LIMIT_TOLERANCE`)."""
+        space = self.space
+        lower, upper = space.lower, space.upper
+        if bool(np.all(q >= lower - LIMIT_TOLERANCE) and np.all(q <= upper + LIMIT_TOLERANCE)):
+            return []  # the common case, without a loop over the joints
+        bad = []
+        for slot in space.slots:
+            for k in range(slot.kind.nq if slot.kind.bounded else 0):
+                i = slot.idx_q + k
+                if q[i] < lower[i] - LIMIT_TOLERANCE or q[i] > upper[i] + LIMIT_TOLERANCE:
+                    bad.append((slot.name, float(q[i]), float(lower[i]), float(upper[i])))
+        return bad
+
     def limit_violation(self, q: FloatArray) -> str:
         """A one-line description of the joint limits ``q`` violates, or ``""``."""
-        lower, upper = self.model.lowerPositionLimit, self.model.upperPositionLimit
-        if self.nq == self.nv and bool(
-            np.all(q >= lower - LIMIT_TOLERANCE) and np.all(q <= upper + LIMIT_TOLERANCE)
-        ):
-            return ""  # the common case, without a loop over the joints
-        bad = []
-        for joint, name in zip(list(self.model.joints)[1:], self.joint_names):
-            if joint.nq != joint.nv:
-                continue  # unbounded joints (continuous, planar base rotation)
-            for k in range(joint.nq):
-                i = joint.idx_q + k
-                if q[i] < lower[i] - LIMIT_TOLERANCE or q[i] > upper[i] + LIMIT_TOLERANCE:
-                    bad.append(f"{name}={q[i]:.6g} not in [{lower[i]:.6g}, {upper[i]:.6g}]")
+        return self._violation_message(self.limit_violations(q))
+
+    def _violation_message(self, bad: list[tuple[str, float, float, float]]) -> str:
         if not bad:
             return ""
-        return f"{self.name}: outside joint limits: {'; '.join(bad)}"
+        parts = [f"{name}={value:.6g} not in [{lo:.6g}, {hi:.6g}]" for name, value, lo, hi in bad]
+        return f"{self.name}: outside joint limits: {'; '.join(parts)}"
 
     def __repr__(self) -> str:
         kind = f"{self.dh.convention} D-H" if self.dh is not None else "URDF"
@@ -671,7 +677,8 @@ def load(
     if text.startswith("erd:"):
         return from_example_robot_data(text[4:], tool_frame=tool_frame)
     if isinstance(spec, str) and spec in catalog.ARMS:
-        robot = catalog.robot(spec)
+        entry = catalog.arm(spec)
+        robot = from_dh(entry.table, configurations=entry.configurations, source=spec)
         if tool_frame is not None:
             robot = dataclasses.replace(robot, tool_frame=tool_frame)
         return robot

@@ -6,9 +6,8 @@ import numpy as np
 import pytest
 
 import manip
-from manip.errors import FrameNotFound, InvalidInput, JointLimitError
+from manip.errors import FrameNotFound, InvalidInput, JointLimitError, JointLimitWarning
 from manip.kinematics import dh_frame_poses, fk, fk_batch, frame_poses, link_poses
-from manip.robot import JointLimitWarning
 
 RNG = np.random.default_rng(11)
 

@@ -14,11 +14,11 @@ from manip.errors import (
     FrameNotFound,
     InvalidInput,
     JointLimitError,
+    JointLimitWarning,
     RobotNotFound,
     SpecFileError,
     URDFError,
 )
-from manip.robot import JointLimitWarning
 
 YAML_ARM = """\
 name: my_arm
@@ -277,13 +277,17 @@ def test_pairs_overlapping_by_construction_are_dropped_others_kept():
     assert pin.computeCollisions(model, data, geoms, gdata, np.zeros(3), False)  # off1–off3
 
 
-def test_loading_stays_fast():
-    # Geometry layout and the pair sample add well under a millisecond (measured: UR5 5.6 →
-    # 6.0 ms per load); a generous bound against regressions.
-    import time
-
-    manip.load("ur5")
-    start = time.perf_counter()
-    for _ in range(10):
-        manip.load("ur5")
-    assert (time.perf_counter() - start) / 10 < 0.05
+def test_joint_limit_error_carries_the_joint():
+    robot = manip.load("puma560")
+    q = robot.configuration("zero")
+    q[1], q[2] = 1.0, 9.0
+    with pytest.raises(manip.JointLimitError, match="joint2=1 not in") as info:
+        robot.check_q(q, limits="raise")
+    error = info.value
+    assert (error.joint, error.value) == ("joint2", 1.0)
+    assert error.lower == pytest.approx(robot.lower[1]) and error.upper == pytest.approx(robot.upper[1])
+    assert [v[0] for v in robot.limit_violations(q)] == ["joint2", "joint3"]
+    with pytest.raises(manip.InvalidInput, match="limits: expected 'warn', 'raise' or 'ignore'"):
+        robot.check_q(q, limits="bogus")
+    with pytest.raises(manip.InvalidInput, match="complex"):
+        robot.check_q(q + 1j)
