@@ -2,11 +2,10 @@
 
 from __future__ import annotations
 
-import re
-
 import io
 import itertools
 import math
+import re
 from pathlib import Path
 
 import numpy as np

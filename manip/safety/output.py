@@ -118,8 +118,8 @@ def atomic_path(path: str | Path, *, force: bool = False) -> Iterator[Path]:
     """A temporary file path beside ``path``; on success it is renamed to ``path``.
 
     The caller writes the whole output to the yielded path (any library that takes a file name
-    can; the temporary keeps ``path``'s suffix, for writers that choose a format by it). On an exception (an interrupt included) the temporary is removed and ``path`` is
-    unchanged.
+    can; the temporary keeps ``path``'s suffix, for writers that choose a format by it). On an
+    exception (an interrupt included) the temporary is removed and ``path`` is unchanged.
 
     Raises:
         OutputExists: ``path`` exists (or appeared meanwhile) and ``force`` is false.
