@@ -415,7 +415,7 @@ def from_dh(
         collision_model=collision,
         visual_model=visual,
         tool_frame="tool",
-        configurations=dict(configurations or {}),
+        configurations={k: np.asarray(v, dtype=float) for k, v in (configurations or {}).items()},
         dh=table,
         urdf=xml,
         source=source or table.name,

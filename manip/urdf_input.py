@@ -130,7 +130,7 @@ def _number_list(text: str | None, count: int, where: str, default: str) -> list
 
 
 def _check_tree(root: ET.Element, shown: str) -> bool:
-    links = [link.get("name") for link in root.findall("link")]
+    links = [str(link.get("name") or "") for link in root.findall("link")]
     if not links:
         raise URDFError(f"{shown}: the robot has no <link>")
     require_count(len(links), "links in the URDF", "joints")
@@ -156,14 +156,9 @@ def _check_tree(root: ET.Element, shown: str) -> bool:
                 f"{where}: unknown type {quote(kind)} (valid: {', '.join(URDF_JOINT_TYPES)})"
             )
         floating |= kind in ("floating", "planar")
-        parent, child = joint.find("parent"), joint.find("child")
-        parent_link = parent.get("link") if parent is not None else None
-        child_link = child.get("link") if child is not None else None
-        for role, link in (("parent", parent_link), ("child", child_link)):
-            if link is None:
-                raise URDFError(f"{where}: no <{role} link=...>")
-            if link not in seen:
-                raise URDFError(f"{where}: {role} link {quote(link)} is not a <link> of the robot")
+        parent_link, child_link = (
+            _link_of(joint, role, where, seen) for role in ("parent", "child")
+        )
         if child_link in children:
             raise URDFError(
                 f"{where}: link {quote(child_link)} is already the child of joint "
@@ -180,7 +175,7 @@ def _check_tree(root: ET.Element, shown: str) -> bool:
                 axis.get("xyz") if axis is not None else None, 3, f"{where} axis", "1 0 0"
             )
             if math.hypot(*xyz) < 1e-9:
-                raise URDFError(f"{where}: the axis has zero length ({quote(axis.get('xyz'))})")
+                raise URDFError(f"{where}: the axis has zero length ({' '.join(map(str, xyz))})")
         limit = joint.find("limit")
         if kind in ("revolute", "prismatic"):
             if limit is None:
@@ -210,11 +205,24 @@ def _check_tree(root: ET.Element, shown: str) -> bool:
     return floating
 
 
+def _link_of(joint: ET.Element, role: str, where: str, links: set[str]) -> str:
+    """The link named by a joint's ``<parent>`` or ``<child>``, which must be a link."""
+    element = joint.find(role)
+    link = element.get("link") if element is not None else None
+    if link is None:
+        raise URDFError(f"{where}: no <{role} link=...>")
+    if link not in links:
+        raise URDFError(f"{where}: {role} link {quote(link)} is not a <link> of the robot")
+    return link
+
+
 def _check_reachable(base: str, root: ET.Element, children: dict[str, str], shown: str) -> None:
     """Every link hangs from the root (a loop among the others would leave them detached)."""
     parent_of: dict[str, str] = {}
     for joint in root.findall("joint"):
-        parent_of[joint.find("child").get("link")] = joint.find("parent").get("link")
+        child, parent = joint.find("child"), joint.find("parent")
+        if child is not None and parent is not None:  # checked by _check_tree
+            parent_of[str(child.get("link"))] = str(parent.get("link"))
     for link in children:
         steps, node = 0, link
         while node != base:

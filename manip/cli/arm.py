@@ -30,7 +30,7 @@ def cmd_robots(args: argparse.Namespace) -> int:
     from .. import catalog
     from ..robot import ERD_SETTINGS
 
-    rows = []
+    rows: list[dict[str, Any]] = []
     for name in catalog.ARMS:
         entry = catalog.arm(name)
         rows.append(

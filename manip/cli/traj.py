@@ -89,13 +89,13 @@ def cmd_traj(args: argparse.Namespace) -> int:
                 "has no speed limits)"
             )
         if args.method == "optimal":
-            result = tr.optimize_spline(
+            optimized = tr.optimize_spline(
                 robot, np.array(waypoints), limits, objective="time", duration=args.duration
             )
-            if not result.success:
-                problems.append(f"optimisation failed: {result.reason}")
-            trajectory = result.trajectory
-            extra["optimization"] = result.to_dict()
+            if not optimized.success:
+                problems.append(f"optimisation failed: {optimized.reason}")
+            trajectory = optimized.trajectory
+            extra["optimization"] = optimized.to_dict()
         else:
             trajectory = tr.joint_trajectory(
                 args.method,
@@ -106,6 +106,9 @@ def cmd_traj(args: argparse.Namespace) -> int:
             )
     if payload is not None:
         extra["payload"] = {"mass": payload.mass}
+    if trajectory is None:  # an optimisation that found nothing to write
+        print(f"manip traj: {problems[0] if problems else 'no trajectory'}", file=sys.stderr)
+        return 1
     record = tr.trajectory_record(robot, trajectory, limits=limits, payload=payload, extra=extra)
     write_with(out, lambda path: tr.write_trajectory(record, path), force=args.force)
     check = record.extra["limit_check"]

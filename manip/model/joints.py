@@ -114,7 +114,7 @@ def _axis_of(joint: pin.JointModel) -> tuple[float, float, float] | None:
     S = np.asarray(data.S, dtype=float).reshape(6, 1)[:, 0]
     linear, angular = S[:3], S[3:]
     axis = angular if np.linalg.norm(angular) > 0.5 else linear
-    return tuple(float(v) for v in axis)
+    return (float(axis[0]), float(axis[1]), float(axis[2]))
 
 
 @lru_cache(maxsize=256)
