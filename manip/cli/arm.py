@@ -147,14 +147,19 @@ def cmd_urdf(args: argparse.Namespace) -> int:
     return 0
 
 
+def _robot_frame_q(args: argparse.Namespace):
+    """The robot, the frame (``--frame`` or the tool frame, checked) and ``--q``."""
+    robot = load_robot(args)
+    frame = args.frame if args.frame is not None else robot.tool_frame
+    robot.frame_id(frame)
+    return robot, frame, parse_q(robot, args.q, args.deg)
+
+
 def cmd_fk(args: argparse.Namespace) -> int:
     from ..kinematics import fk
     from ..spatial import matrix_to_rpy
 
-    robot = load_robot(args)
-    frame = args.frame if args.frame is not None else robot.tool_frame
-    robot.frame_id(frame)
-    q = parse_q(robot, args.q, args.deg)
+    robot, frame, q = _robot_frame_q(args)
     T = fk(robot, q, frame)
     rpy = matrix_to_rpy(T[:3, :3])
     if args.json:
@@ -185,10 +190,7 @@ def cmd_fk(args: argparse.Namespace) -> int:
 def cmd_jacobian(args: argparse.Namespace) -> int:
     from ..jacobians import jacobian
 
-    robot = load_robot(args)
-    frame = args.frame if args.frame is not None else robot.tool_frame
-    robot.frame_id(frame)
-    q = parse_q(robot, args.q, args.deg)
+    robot, frame, q = _robot_frame_q(args)
     J = jacobian(robot, q, frame, expressed_in=args.expressed_in)
     if args.json:
         print(
@@ -214,10 +216,7 @@ def cmd_jacobian(args: argparse.Namespace) -> int:
 def cmd_singularity(args: argparse.Namespace) -> int:
     from ..singularity import analyse
 
-    robot = load_robot(args)
-    frame = args.frame if args.frame is not None else robot.tool_frame
-    robot.frame_id(frame)
-    q = parse_q(robot, args.q, args.deg)
+    robot, frame, q = _robot_frame_q(args)
     report = analyse(robot, q, task=args.task, frame=frame, tol=args.tol)
     if args.json:
         print(to_json(report.to_dict()))
@@ -348,14 +347,7 @@ def register(sub: Any) -> None:
 
     p = sub.add_parser("fk", help="forward kinematics: pose of a frame at a configuration")
     add_robot_argument(p)
-    p.add_argument(
-        "--q",
-        nargs="+",
-        required=True,
-        metavar="Q",
-        help="joint values [rad, m] (one per joint) or a configuration name (e.g. zero, ready)",
-    )
-    p.add_argument("--deg", action="store_true", help="revolute joint values are in degrees")
+    add_q(p)
     p.add_argument("--frame", metavar="NAME", help="frame to report (default: the tool frame)")
     p.add_argument("--json", action="store_true", help="print JSON (SI units, radians)")
     p.set_defaults(func=cmd_fk)
