@@ -688,7 +688,7 @@ def load_table(path: str | Path) -> DHTable:
         SpecFileError: the file is missing, unreadable or not valid YAML (with its line).
         InvalidDHTable: the YAML is valid but the table is not.
     """
-    text = read_text(path, "D-H table (YAML)")
+    text = read_text(path, "D-H table (YAML)", limit_name="table_bytes")
     spec = load_yaml(text, describe_path(path))
     return table_from_dict(spec, source=describe_path(path))
 

@@ -13,6 +13,7 @@ from numpy.typing import ArrayLike
 
 from .errors import InvalidInput
 from .robot import Robot
+from .safety.budget import require_memory
 from .spatial import FloatArray
 
 
@@ -111,8 +112,11 @@ def check_batch(robot: Robot, Q: ArrayLike) -> FloatArray:
 
     Raises:
         InvalidInput: wrong shape, non-numeric or non-finite values.
+        ResourceLimitExceeded: the outputs would exceed the memory limit.
     """
     try:
+        if np.iscomplexobj(Q):
+            raise InvalidInput("Q: expected real numbers, got complex values")
         Q = np.asarray(Q, dtype=float)
     except (TypeError, ValueError):
         raise InvalidInput("Q: expected an (N, nq) array of numbers") from None
@@ -120,6 +124,9 @@ def check_batch(robot: Robot, Q: ArrayLike) -> FloatArray:
         Q = Q[None, :]
     if Q.ndim != 2 or Q.shape[1] != robot.nq:
         raise InvalidInput(f"Q must have shape (N, {robot.nq}), got {Q.shape}")
+    # Poses and Jacobians out, plus a contiguous copy of Q and the finiteness mask.
+    per_row = 8.0 * (16 + 6 * robot.nv + 2 * robot.nq)
+    require_memory(Q.shape[0] * per_row, f"batch kinematics of {Q.shape[0]:,} configurations")
     if not np.all(np.isfinite(Q)):
         raise InvalidInput("Q must be finite (NaN or inf found)")
     return Q

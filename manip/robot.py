@@ -175,9 +175,9 @@ class Robot:
         Raises:
             InvalidInput: unknown name (the message lists the valid ones).
         """
-        if name not in self.configurations:
+        if not isinstance(name, str) or name not in self.configurations:
             raise InvalidInput(
-                f"unknown configuration {name!r} (valid: {', '.join(self.configurations)})"
+                f"unknown configuration {quote(name)} (valid: {', '.join(self.configurations)})"
             )
         return self.configurations[name].copy()
 
@@ -281,9 +281,9 @@ class Robot:
 
 
 def _as_vector(values: ArrayLike, what: str) -> FloatArray:
-    if np.iscomplexobj(values):
-        raise InvalidInput(f"{what}: expected real numbers, got complex values")
     try:
+        if np.iscomplexobj(values):
+            raise InvalidInput(f"{what}: expected real numbers, got complex values")
         out = np.asarray(values, dtype=float)
     except (TypeError, ValueError):
         raise InvalidInput(f"{what}: expected numbers, got {quote(values)}") from None
@@ -674,6 +674,8 @@ def load(
     text = str(spec)
     if not text.strip():
         raise InvalidInput("robot spec is empty (give a built-in arm's name, a file or erd:NAME)")
+    if "\x00" in text:
+        raise InvalidInput(f"robot spec {quote(text)}: a NUL byte is not allowed")
     if text.startswith("erd:"):
         return from_example_robot_data(text[4:], tool_frame=tool_frame)
     if isinstance(spec, str) and spec in catalog.ARMS:
@@ -684,6 +686,21 @@ def load(
         return robot
     path = Path(text)
     suffix = path.suffix.lower()
+    try:
+        return _load_file(path, suffix, text, tool_frame, mesh_roots)
+    except OSError as exc:  # a name too long for the file system, a loop of links, …
+        raise SpecFileError(f"{describe_path(path)}: {exc.strerror or exc}") from None
+
+
+def _load_file(
+    path: Path,
+    suffix: str,
+    text: str,
+    tool_frame: str | None,
+    mesh_roots: list[str | Path] | None,
+) -> Robot:
+    from . import catalog
+
     if suffix in (".yaml", ".yml"):
         table = load_table(path)
         return from_dh(table, source=text)

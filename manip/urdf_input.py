@@ -141,6 +141,8 @@ def _check_tree(root: ET.Element, shown: str) -> bool:
         if name in seen:
             raise URDFError(f"{shown}: two links named {quote(name)}")
         seen.add(name)
+    for link in root.findall("link"):
+        _check_inertial(link, f"{shown}: link {quote(link.get('name'))}")
     children: dict[str, str] = {}
     floating = False
     joint_names: set[str] = set()
@@ -203,6 +205,22 @@ def _check_tree(root: ET.Element, shown: str) -> bool:
         )
     _check_reachable(roots[0], root, children, shown)
     return floating
+
+
+def _check_inertial(link: ET.Element, where: str) -> None:
+    """A link's mass is a finite number ≥ 0 and its inertia six finite numbers."""
+    inertial = link.find("inertial")
+    if inertial is None:
+        return
+    mass = inertial.find("mass")
+    if mass is not None:
+        value = _number_list(mass.get("value"), 1, f"{where} mass", "0")[0]
+        if value < 0:
+            raise URDFError(f"{where}: mass {value:g} kg is negative")
+    inertia = inertial.find("inertia")
+    if inertia is not None:
+        for key in ("ixx", "ixy", "ixz", "iyy", "iyz", "izz"):
+            _number_list(inertia.get(key), 1, f"{where} inertia {key}", "0")
 
 
 def _link_of(joint: ET.Element, role: str, where: str, links: set[str]) -> str:

@@ -12,6 +12,7 @@ Modules: :mod:`~manip.cli.app` (parser, errors → exit status), :mod:`~manip.cl
 
 from __future__ import annotations
 
+import os
 import sys
 from collections.abc import Sequence
 
@@ -21,10 +22,29 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         from .app import run_command_line
 
-        return run_command_line(argv)
+        status = run_command_line(argv)
+        sys.stdout.flush()  # a full disk or a closed pipe shows here, not at interpreter exit
+        return status
     except KeyboardInterrupt:
         print("manip: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:  # the reader went away (manip … | head): nothing more to say
+        _discard_stdout()
+        return 0
+    except OSError as exc:
+        _discard_stdout()
+        print(f"manip: error: cannot write to standard output ({exc.strerror})", file=sys.stderr)
+        return 2
+
+
+def _discard_stdout() -> None:
+    """Point standard output at /dev/null so that Python's final flush stays quiet."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)
+    except (OSError, ValueError):
+        pass
 
 
 def build_parser():

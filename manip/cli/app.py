@@ -76,7 +76,9 @@ def run(args: argparse.Namespace) -> int:
         print("manip: interrupted", file=sys.stderr)
         return 130
     except BrokenPipeError:
-        return 0
+        raise  # manip.cli.main quiets standard output and exits 0
+    except OSError as exc:  # inputs and outputs have their own errors: this is stdout
+        raise OSError(exc.errno, exc.strerror) from None
     except MemoryError:
         print(
             f"manip {command}: error: out of memory (lower the request or --max-memory)",

@@ -21,7 +21,6 @@ from functools import cached_property
 import numpy as np
 import pinocchio as pin
 from numpy.typing import ArrayLike
-from scipy.spatial.transform import Rotation
 
 from ..errors import InvalidInput
 from ..safety import quote
@@ -154,7 +153,7 @@ class ConfigurationSpace:
             else:  # free-flyer (x, y, z, rotation vector), spherical (rotation vector)
                 at_q, at_v = (iq + 3, iv + 3) if k.family == "free_flyer" else (iq, iv)
                 Q[:, iq:at_q] = batch[:, iv:at_v]
-                Q[:, at_q : at_q + 4] = Rotation.from_rotvec(batch[:, at_v : at_v + 3]).as_quat()
+                Q[:, at_q : at_q + 4] = _rotation().from_rotvec(batch[:, at_v : at_v + 3]).as_quat()
         return Q.reshape(*V.shape[:-1], self.nq)
 
     def to_values(self, q: ArrayLike) -> np.ndarray:
@@ -184,7 +183,7 @@ class ConfigurationSpace:
             else:
                 at_q, at_v = (iq + 3, iv + 3) if k.family == "free_flyer" else (iq, iv)
                 V[:, iv:at_v] = batch[:, iq:at_q]
-                V[:, at_v : at_v + 3] = Rotation.from_quat(batch[:, at_q : at_q + 4]).as_rotvec()
+                V[:, at_v : at_v + 3] = _rotation().from_quat(batch[:, at_q : at_q + 4]).as_rotvec()
         return V.reshape(*Q.shape[:-1], self.nv)
 
     # ------------------------------------------------------------------ sampling
@@ -278,10 +277,17 @@ class ConfigurationSpace:
         return v
 
 
+def _rotation():
+    """scipy's Rotation, imported on first use (scipy.spatial costs ≈ 1 s to import)."""
+    from scipy.spatial.transform import Rotation
+
+    return Rotation
+
+
 def _real_array(values: ArrayLike, what: str) -> np.ndarray:
-    if np.iscomplexobj(values):
-        raise InvalidInput(f"{what}: expected real numbers, got complex values")
     try:
+        if np.iscomplexobj(values):
+            raise InvalidInput(f"{what}: expected real numbers, got complex values")
         out = np.asarray(values, dtype=float)
     except (TypeError, ValueError):
         raise InvalidInput(f"{what}: expected numbers, got {quote(values)}") from None

@@ -39,6 +39,8 @@ DEFAULT_JOINTS = 200
 DEFAULT_FILE_BYTES = 16 * MiB
 #: Bytes of one mesh file a URDF names.
 DEFAULT_MESH_BYTES = 128 * MiB
+#: Bytes of one D-H table file (200 links take ≈ 40 KiB; YAML parses ≈ 1 MiB/s).
+DEFAULT_TABLE_BYTES = 1 * MiB
 
 
 @dataclass(frozen=True)
@@ -52,6 +54,7 @@ class ResourceLimits:
         joints: Joints a robot model may have.
         file_bytes: Size of one input file read as text [B].
         mesh_bytes: Size of one mesh file [B].
+        table_bytes: Size of one D-H table file [B].
     """
 
     memory: int = DEFAULT_MEMORY
@@ -59,6 +62,7 @@ class ResourceLimits:
     joints: int = DEFAULT_JOINTS
     file_bytes: int = DEFAULT_FILE_BYTES
     mesh_bytes: int = DEFAULT_MESH_BYTES
+    table_bytes: int = DEFAULT_TABLE_BYTES
 
 
 #: The option (CLI) / keyword (Python) that raises each limit, quoted in messages.
@@ -68,6 +72,7 @@ _RAISED_BY = {
     "joints": "manip.safety.resource_limits(joints=...)",
     "file_bytes": "manip.safety.resource_limits(file_bytes=...)",
     "mesh_bytes": "manip.safety.resource_limits(mesh_bytes=...)",
+    "table_bytes": "manip.safety.resource_limits(table_bytes=...)",
 }
 
 # ResourceLimits is frozen: sharing the default instance is safe.
@@ -90,6 +95,7 @@ def resource_limits(
     joints: int | None = None,
     file_bytes: int | float | str | None = None,
     mesh_bytes: int | float | str | None = None,
+    table_bytes: int | float | str | None = None,
 ) -> Iterator[ResourceLimits]:
     """Raise (or lower) limits for the code inside the ``with`` block.
 
@@ -99,6 +105,7 @@ def resource_limits(
         joints: Joints of a robot model.
         file_bytes: Bytes of an input file, or a size string.
         mesh_bytes: Bytes of a mesh file, or a size string.
+        table_bytes: Bytes of a D-H table file, or a size string.
 
     Yields:
         The limits in force inside the block.
@@ -114,6 +121,8 @@ def resource_limits(
         changes["file_bytes"] = parse_size(file_bytes, "file_bytes")
     if mesh_bytes is not None:
         changes["mesh_bytes"] = parse_size(mesh_bytes, "mesh_bytes")
+    if table_bytes is not None:
+        changes["table_bytes"] = parse_size(table_bytes, "table_bytes")
     token = _LIMITS.set(replace(_LIMITS.get(), **changes))
     try:
         yield _LIMITS.get()
@@ -220,7 +229,8 @@ def require_count(count: float, what: str, limit_name: str = "samples") -> None:
 
 
 def require_file_size(nbytes: int, what: str, limit_name: str = "file_bytes") -> None:
-    """Refuse an input file larger than its limit (``file_bytes`` or ``mesh_bytes``).
+    """Refuse an input file larger than its limit (``file_bytes``, ``mesh_bytes``,
+    ``table_bytes``).
 
     Raises:
         ResourceLimitExceeded: the file is too large.

@@ -52,6 +52,8 @@ def read_bytes(path: str | Path, what: str = "file", *, limit_name: str = "file_
     shown = describe_path(path)
     if str(path) == "":
         raise SpecFileError(f"{what}: (empty path) names no file")
+    if "\x00" in str(path):
+        raise SpecFileError(f"{what}: a NUL byte in the path {quote(str(path))}")
     try:
         fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
     except FileNotFoundError:
@@ -60,6 +62,8 @@ def read_bytes(path: str | Path, what: str = "file", *, limit_name: str = "file_
         raise SpecFileError(f"{shown}: is a directory, expected a {what}") from None
     except NotADirectoryError:
         raise SpecFileError(f"{shown}: a part of the path is not a folder") from None
+    except ValueError:  # an embedded NUL the check above missed (bytes paths)
+        raise SpecFileError(f"{shown}: not a valid path") from None
     except OSError as exc:
         raise SpecFileError(f"{shown}: cannot read ({exc.strerror or exc})") from None
     try:
@@ -86,14 +90,14 @@ def read_bytes(path: str | Path, what: str = "file", *, limit_name: str = "file_
         os.close(fd)
 
 
-def read_text(path: str | Path, what: str = "file") -> str:
+def read_text(path: str | Path, what: str = "file", *, limit_name: str = "file_bytes") -> str:
     """The UTF-8 text of a file, after checking its size (see :func:`read_bytes`).
 
     Raises:
         SpecFileError: missing, unreadable, not UTF-8 text (the byte offset is named).
         ResourceLimitExceeded: larger than the limit.
     """
-    data = read_bytes(path, what)
+    data = read_bytes(path, what, limit_name=limit_name)
     try:
         text = data.decode("utf-8")
     except UnicodeDecodeError as exc:

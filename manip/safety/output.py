@@ -41,6 +41,11 @@ def check_output_file(path: str | Path, *, force: bool = False, option: str = "-
     out = _as_path(path, option)
     if out.is_dir():
         raise OutputExists(f"{describe_path(out)}: is a folder, not a file")
+    if out.exists() and not out.is_file():
+        raise OutputExists(
+            f"{describe_path(out)}: not a regular file (a device, pipe or socket); manip writes "
+            "only regular files"
+        )
     if (out.exists() or out.is_symlink()) and not force:
         raise OutputExists(f"{describe_path(out)}: exists; use --force to overwrite it")
     _check_parent(out)
