@@ -118,6 +118,8 @@ def check_batch(robot: Robot, Q: ArrayLike) -> FloatArray:
         if np.iscomplexobj(Q):
             raise InvalidInput("Q: expected real numbers, got complex values")
         Q = np.asarray(Q, dtype=float)
+    except InvalidInput:
+        raise
     except (TypeError, ValueError):
         raise InvalidInput("Q: expected an (N, nq) array of numbers") from None
     if Q.ndim == 1:

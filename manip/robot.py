@@ -285,6 +285,8 @@ def _as_vector(values: ArrayLike, what: str) -> FloatArray:
         if np.iscomplexobj(values):
             raise InvalidInput(f"{what}: expected real numbers, got complex values")
         out = np.asarray(values, dtype=float)
+    except InvalidInput:
+        raise
     except (TypeError, ValueError):
         raise InvalidInput(f"{what}: expected numbers, got {quote(values)}") from None
     if out.ndim > 1:

@@ -313,7 +313,9 @@ def test_interrupt_during_start_up_is_one_line(tmp_path, delay):
     proc.send_signal(signal.SIGINT)
     out, err = proc.communicate(timeout=60)
     assert "Traceback" not in err + out
-    assert proc.returncode in (0, 130), (proc.returncode, err)
+    # 0: done before the signal; 130: interrupted; −SIGINT: the signal came as Python was
+    # exiting (its handlers are gone by then), after the output was complete.
+    assert proc.returncode in (0, 130, -signal.SIGINT), (proc.returncode, err)
     if proc.returncode == 130:
         assert err.strip() == "manip: interrupted"
     assert not any(p.name.startswith(".manip-") for p in Path(tmp_path).iterdir())

@@ -289,6 +289,8 @@ def _real_array(values: ArrayLike, what: str) -> np.ndarray:
         if np.iscomplexobj(values):
             raise InvalidInput(f"{what}: expected real numbers, got complex values")
         out = np.asarray(values, dtype=float)
+    except InvalidInput:
+        raise
     except (TypeError, ValueError):
         raise InvalidInput(f"{what}: expected numbers, got {quote(values)}") from None
     if out.ndim == 0:
