@@ -95,11 +95,14 @@ class Scene:
         items: One line per thing drawn (shown in the overlay).
     """
 
-    def __init__(self, robot: Robot | str, *, title: str | None = None, grid: bool = True) -> None:
-        from ..robot import load
+    def __init__(self, robot: Robot, *, title: str | None = None, grid: bool = True) -> None:
         from ..workspace.grid import reach_bound
 
-        self.robot = robot if isinstance(robot, Robot) else load(robot)
+        if not isinstance(robot, Robot):
+            raise InvalidInput(
+                f"Scene takes a Robot (manip.load(...)), got {type(robot).__name__}"
+            )
+        self.robot = robot
         self.title = str(title) if title is not None else self.robot.name
         self.grid = bool(grid)
         self.legends: list[Legend] = []
