@@ -15,9 +15,10 @@ PUMA 560 (built-in D-H arm) and example-robot-data's Panda. Methods:
   ``rtb.models.Panda().ets()``); they have the same joint structure but not exactly the same tool
   offsets, which does not change the work.
 
-``--variants`` adds the alternatives weighed in :mod:`manip.batch_fk`'s docstring: the emitted C
-built with plain portable flags (``-O2``: scalar ``sin``/``cos``, no vectorised loop) and
-CasADi's ``CodeGenerator`` for the same folded expressions, called from a C loop over N.
+``--variants`` adds the alternatives weighed in :mod:`manip.codegen.c_emit`'s docstring: the
+emitted C built with plain portable flags (``-O2``: scalar ``sin``/``cos``, no vectorised loop)
+and CasADi's ``CodeGenerator`` for the same folded expressions (the trace lowered by
+:mod:`manip.codegen.casadi_lower`), called from a C loop over N.
 
 Each method reports the best of ``--repeat`` runs (``time.perf_counter``). Thread pools are
 limited to one thread and the process is pinned to one CPU. ``OPENBLAS_CORETYPE`` and
@@ -55,6 +56,8 @@ import numpy as np  # noqa: E402
 import pinocchio as pin  # noqa: E402
 
 import manip.batch_fk as bf  # noqa: E402
+from manip.codegen.c_emit import batch_source  # noqa: E402
+from manip.codegen.trace import trace_frame  # noqa: E402
 from manip.robot import Robot, load  # noqa: E402
 
 ROBOTS = ("puma560", "erd:panda")
@@ -143,37 +146,9 @@ def casadi_source(trace: Any) -> str:
     """CasADi CodeGenerator code for the traced (folded) pose, plus a C loop over N around it."""
     import casadi as ca
 
-    q = ca.SX.sym("q", trace.nq)
-    g = trace.graph
-    value: dict[int, Any] = {}
-    for n in bf._live_nodes(trace):
-        node = g.nodes[n]
-        kind = node[0]
-        if kind == "q":
-            value[n] = q[node[1]]
-        elif kind == "sin":
-            value[n] = ca.sin(value[node[1]])
-        elif kind == "cos":
-            value[n] = ca.cos(value[node[1]])
-        elif kind == "mul":
-            value[n] = value[node[1]] * value[node[2]]
-        elif kind == "add":
-            value[n] = value[node[1]] + value[node[2]]
-        elif kind == "sub":
-            value[n] = value[node[1]] - value[node[2]]
-        elif kind == "scale":
-            value[n] = node[1] * value[node[2]]
-        elif kind == "addc":
-            value[n] = value[node[1]] + node[2]
-        else:  # rsubc
-            value[n] = node[1] - value[node[2]]
-    entries = [ca.SX(e) if isinstance(e, float) else e[0] * value[e[1]] for e in trace.outputs] + [
-        ca.SX(0.0),
-        ca.SX(0.0),
-        ca.SX(0.0),
-        ca.SX(1.0),
-    ]
-    f = ca.Function("fk_one", [q], [ca.vertcat(*entries)])
+    from manip.codegen.casadi_lower import trace_function
+
+    f = trace_function(trace, "fk_one")  # the same folded expressions, lowered to SX
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "fk_one.c"
         cwd = os.getcwd()
@@ -206,10 +181,10 @@ void manip_fk_batch(const double *Q, double *out, ptrdiff_t n)
 
 
 def variants(robot: Robot, Q: np.ndarray, workdir: Path) -> dict[str, Callable[[], Any]]:
-    trace = bf._trace(robot.model, robot.frame_id())
+    trace = trace_frame(robot.model, robot.frame_id())
     return {
         "emitted C, -O2 (scalar)": (lambda run: lambda: run(Q))(
-            _build(bf._c_source(trace), ["-O2"], workdir, "scalar")
+            _build(batch_source(trace), ["-O2"], workdir, "scalar")
         ),
         "CasADi codegen + C loop": (lambda run: lambda: run(Q))(
             _build(casadi_source(trace), ["-O3", "-march=native"], workdir, "casadi")
@@ -261,7 +236,8 @@ def bench_robot(
 
     if with_variants and cc is not None:
         for label, fn in variants(robot, Q, workdir).items():
-            rows.append((label, best_rate(fn, n, repeat), "alternative (see batch_fk docs)"))
+            note = "alternative (see manip.codegen.c_emit)"
+            rows.append((label, best_rate(fn, n, repeat), note))
 
     print(f"\n{name} (nq = {robot.nq}, frame {robot.tool_frame!r})")
     print(f"  {'method':26s} {'configs/s':>12s} {'× pin loop':>10s} {'× rtb fkine':>11s}  note")

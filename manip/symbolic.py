@@ -9,11 +9,15 @@ generation.
 
 Kinematics. ``oMi[j] = oMi[parent(j)] · jointPlacement[j] · M_j(q)`` and ``oMf = oMi[parent] ·
 frame.placement``, exactly what :func:`pinocchio.forwardKinematics` and
-:func:`pinocchio.updateFramePlacement` compute. Constants are folded as in
-:mod:`manip.batch_fk`: the coefficients of the placements within ``1e-14`` of 0 or ±1 are snapped
-(the ``2.2e-16`` of ``rpy="-1.5708 0 0"``), zeros are structural (no operation at all) and unit
-factors cost nothing, so the expressions stay small (the Panda's tool pose is 175 CasADi
-instructions, pose + Jacobian 292).
+:func:`pinocchio.updateFramePlacement` compute. The poses, the local joint frames and the frame
+Jacobians are not built here: they are :mod:`manip.codegen`'s trace of the model (the same
+expressions batch FK runs in numpy and C), lowered to ``SX`` by
+:mod:`manip.codegen.casadi_lower`. So constants are folded in one place: the coefficients of
+the placements within ``1e-14`` of 0 or ±1 are snapped (the ``2.2e-16`` of ``rpy="-1.5708 0
+0"``), zeros are structural (no operation at all) and unit factors cost nothing, so the
+expressions stay small (the Panda's tool pose is 174 CasADi instructions, pose + Jacobian 292).
+What stays here is what the trace does not model: RNEA (spatial algebra on the traced local
+frames), the configuration-space operations and the Lie-group helpers (``log3``, errors).
 
 Jacobians. :meth:`SymbolicModel.frame_jacobian` is the geometric Jacobian built from the joint
 axes, in Pinocchio's conventions (rows: linear, then angular): ``"aligned"``
@@ -43,25 +47,25 @@ mirror of that Robot carries it. The Panda's RNEA (example-robot-data's inertias
 instructions (the catalog Panda's 753, its gravity torque 200, the PUMA's RNEA 627); building it
 takes ≈ 30 ms and compiling it 0.15–0.18 s.
 
-Supported joints: revolute about X/Y/Z and any axis (``JointModelRX/RY/RZ``,
-``JointModelRevoluteUnaligned``), continuous revolute (``JointModelRUBX/RUBY/RUBZ``,
-``JointModelRevoluteUnboundedUnaligned``; ``q = (cos θ, sin θ)``), prismatic along X/Y/Z and any
-axis (``JointModelPX/PY/PZ``, ``JointModelPrismaticUnaligned``), ``JointModelTranslation`` and
-``JointModelPlanar`` (``q = (x, y, cos θ, sin θ)``, ``v = (vx, vy, ω)`` in the joint's moving
+Supported joints: the traced families (:data:`manip.codegen.trace.TRACED_FAMILIES`, read
+from :func:`manip.model.joints.joint_kind`): revolute about X/Y/Z and any axis, continuous
+revolute about any axis (``q = (cos θ, sin θ)``), prismatic along X/Y/Z and any axis,
+translation and planar (``q = (x, y, cos θ, sin θ)``, ``v = (vx, vy, ω)`` in the joint's moving
 frame). As in Pinocchio, ``(cos θ, sin θ)`` pairs are used as given (not normalised). Another
 joint type (free-flyer, spherical, helical, universal, composite, mimic, …) raises
-:class:`~manip.errors.InvalidInput` naming the joint and its type as soon as an expression
-needs it (a frame on another branch is fine).
+:class:`~manip.codegen.trace.UnsupportedJoint` (an :class:`~manip.errors.InvalidInput`) naming
+the joint and its type as soon as an expression needs it (a frame on another branch is fine).
 
 Compiled evaluation. :func:`compiled` turns any ``casadi.Function`` into one backed by C that
-CasADi generates (``CodeGenerator``), compiled with the system C compiler
-(:func:`manip.batch_fk.find_compiler`: ``$CC``, ``cc``, ``gcc``, ``clang``) and loaded with
-``casadi.external``; the library is cached on disk in ``$MANIP_CACHE_DIR/symbolic`` under a hash
-of the generated source, the compiler, the flags and the processor, and in the process by the
-same hash, and checked against the interpreted function at a random input before it is used.
-Without a compiler (or when the code does not build) the interpreted ``SX`` function is returned
-silently; ``required=True`` (``backend="compiled"`` of the builders) raises
-:class:`~manip.batch_fk.CompilerNotFound` or :class:`~manip.batch_fk.CompilationFailed` instead.
+CasADi generates (``CodeGenerator``), built by manip's one toolchain
+(:mod:`manip.codegen.toolchain`: ``$CC``, ``cc``, ``gcc``, ``clang``) and loaded with
+``casadi.external`` (:mod:`manip.codegen.casadi_compile`); the library is cached on disk in
+``$MANIP_CACHE_DIR/symbolic`` under a hash of the generated source, the compiler, the flags and
+the processor, and in the process by the same hash, and checked against the interpreted
+function at a random input before it is used. Without a compiler (or when the code does not
+build) the interpreted ``SX`` function is returned silently; ``required=True``
+(``backend="compiled"`` of the builders) raises :class:`~manip.codegen.errors.CompilerNotFound`
+or :class:`~manip.codegen.errors.CompilationFailed` instead.
 A compiled function evaluates numbers only: an NLP wants the ``SX`` expressions (CasADi
 differentiates them) and can be code-generated as a whole.
 
@@ -96,16 +100,8 @@ library loads in ≈ 2 ms. Building the mirror and these functions takes ≈ 10 
 
 from __future__ import annotations
 
-import hashlib
-import os
-import platform
 import re
-import shutil
-import subprocess
-import tempfile
 import threading
-from collections.abc import Sequence
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -113,9 +109,13 @@ import casadi as ca
 import numpy as np
 import pinocchio as pin
 
-from . import batch_fk as _bf
-from .batch_fk import CompilationFailed, CompilerNotFound
+from .codegen import casadi_compile, toolchain
+from .codegen.casadi_lower import CasadiLowering, SXPose
+from .codegen.errors import CompilationFailed, CompilerNotFound
+from .codegen.graph import SNAP, snap
+from .codegen.trace import KinematicTracer, UnsupportedJoint, traced_kind
 from .errors import FrameNotFound, InvalidInput
+from .model.joints import JointKind
 from .spatial import FloatArray
 
 __all__ = [
@@ -135,6 +135,10 @@ __all__ = [
     "NumericFunction",
     "compiler_available",
     "cache_dir",
+    "C_FLAGS",
+    "CompilerNotFound",
+    "CompilationFailed",
+    "UnsupportedJoint",
 ]
 
 #: Valid ``backend`` values of the Function builders: ``"interpreted"`` (the ``SX`` function,
@@ -145,9 +149,6 @@ BACKENDS = ("interpreted", "compiled", "auto")
 #: Valid ``reference`` values of the Jacobians (Pinocchio's names in brackets): ``"aligned"``
 #: (LOCAL_WORLD_ALIGNED), ``"world"`` (WORLD), ``"local"`` (LOCAL).
 REFERENCES = ("aligned", "world", "local")
-
-#: Coefficients of the constant placements this close to 0 or ±1 are treated as 0 or ±1.
-SNAP = 1e-14
 
 #: A CasADi matrix expression (``SX`` or ``MX``) or a numeric one (``DM``).
 CasadiExpr = ca.SX | ca.MX | ca.DM
@@ -161,29 +162,12 @@ _PIN_REFERENCES = {
     pin.ReferenceFrame.LOCAL: "local",
 }
 
-_AXES = {"X": (1.0, 0.0, 0.0), "Y": (0.0, 1.0, 0.0), "Z": (0.0, 0.0, 1.0)}
-
-_SUPPORTED = (
-    "RX, RY, RZ, RevoluteUnaligned, RUBX, RUBY, RUBZ, RevoluteUnboundedUnaligned, PX, PY, PZ, "
-    "PrismaticUnaligned, Translation, Planar"
-)
 
 
 # ---------------------------------------------------------------------- small helpers
-def _snap(x: float) -> float:
-    x = float(x)
-    if abs(x) < SNAP:
-        return 0.0
-    if abs(x - 1.0) < SNAP:
-        return 1.0
-    if abs(x + 1.0) < SNAP:
-        return -1.0
-    return x
-
-
 def _constant(values: FloatArray) -> ca.SX:
     """A constant ``SX`` matrix with snapped coefficients and structural zeros."""
-    snapped = np.vectorize(_snap, otypes=[float])(np.asarray(values, dtype=float))
+    snapped = np.vectorize(snap, otypes=[float])(np.asarray(values, dtype=float))
     return ca.SX(ca.sparsify(ca.DM(snapped)))
 
 
@@ -394,108 +378,6 @@ def left_jacobian_inverse(w: Any) -> Any:
     return _numeric_out(out, numeric)
 
 
-# ---------------------------------------------------------------------- joints
-@dataclass(frozen=True)
-class _JointKind:
-    """A supported joint: family, local unit axis (revolute/prismatic), whether q is (cos, sin)."""
-
-    family: str  # "revolute", "prismatic", "translation", "planar"
-    axis: tuple[float, ...] = ()
-    unbounded: bool = False
-
-
-def _joint_kind(joint: Any) -> _JointKind | None:
-    name = joint.shortname().removeprefix("JointModel")
-    if name in ("RX", "RY", "RZ"):
-        return _JointKind("revolute", _AXES[name[1]])
-    if name in ("PX", "PY", "PZ"):
-        return _JointKind("prismatic", _AXES[name[1]])
-    if name in ("RUBX", "RUBY", "RUBZ"):
-        return _JointKind("revolute", _AXES[name[3]], unbounded=True)
-    if name in ("RevoluteUnaligned", "RevoluteUnboundedUnaligned", "PrismaticUnaligned"):
-        family = "prismatic" if name.startswith("Prismatic") else "revolute"
-        axis = tuple(_snap(a) for a in _unaligned_axis(joint, family))
-        return _JointKind(family, axis, unbounded="Unbounded" in name)
-    if name == "Translation":
-        return _JointKind("translation")
-    if name == "Planar":
-        return _JointKind("planar")
-    return None
-
-
-def _unaligned_axis(joint: Any, family: str) -> FloatArray:
-    """The unit axis of an unaligned joint: ``extract().axis`` where the bindings expose it, else
-    (``JointModelRevoluteUnboundedUnaligned``) the joint's motion subspace ``S``."""
-    axis = getattr(joint.extract(), "axis", None)
-    if axis is None:
-        data = joint.createData()
-        q = np.zeros(joint.nq)
-        q[0] = 1.0  # (cos, sin) = (1, 0) for an unbounded joint; S does not depend on q
-        joint.calc(data, q)
-        S = np.asarray(data.S, dtype=float).reshape(-1)
-        axis = S[3:] if family == "revolute" else S[:3]
-    return np.asarray(axis, dtype=float).reshape(3)
-
-
-def _rotation(axis: Sequence[float], c: Any, s: Any) -> ca.SX:
-    """Rotation by the angle with cosine ``c`` and sine ``s`` about the unit ``axis``."""
-    R = ca.SX(3, 3)
-    nonzero = [i for i in range(3) if axis[i] != 0.0]
-    if len(nonzero) == 1 and abs(axis[nonzero[0]]) == 1.0:
-        i = nonzero[0]
-        j, k = (i + 1) % 3, (i + 2) % 3
-        sgn = axis[i]
-        R[i, i] = 1.0
-        R[j, j] = c
-        R[k, k] = c
-        R[k, j] = sgn * s
-        R[j, k] = -sgn * s
-        return R
-    # c·I + s·[a]× + (1 − c)·a aᵀ, as in pinocchio::toRotationMatrix.
-    t = 1.0 - c
-    a = axis
-    cross = [[0.0, -a[2], a[1]], [a[2], 0.0, -a[0]], [-a[1], a[0], 0.0]]
-    for i in range(3):
-        for j in range(3):
-            value = 0.0
-            if a[i] * a[j] != 0.0:
-                value = value + t * (a[i] * a[j])
-            if cross[i][j] != 0.0:
-                value = value + s * cross[i][j]
-            if i == j:
-                value = value + c
-            if not (isinstance(value, float) and value == 0.0):
-                R[i, j] = value
-    return R
-
-
-@dataclass
-class _SXPose:
-    """A pose as ``SX``: rotation 3×3 and translation 3×1 (structural zeros kept)."""
-
-    R: ca.SX
-    p: ca.SX
-
-    @staticmethod
-    def constant(M: pin.SE3) -> _SXPose:
-        return _SXPose(_constant(M.rotation), _constant(np.asarray(M.translation).reshape(3, 1)))
-
-    @staticmethod
-    def identity() -> _SXPose:
-        return _SXPose(ca.SX.eye(3), ca.SX(3, 1))
-
-    def compose(self, other: _SXPose) -> _SXPose:
-        """``self · other``."""
-        return _SXPose(ca.mtimes(self.R, other.R), ca.mtimes(self.R, other.p) + self.p)
-
-    def homogeneous(self) -> ca.SX:
-        T = ca.SX(4, 4)
-        T[:3, :3] = self.R
-        T[:3, 3] = self.p
-        T[3, 3] = 1.0
-        return T
-
-
 # ---------------------------------------------------------------------- spatial algebra (SX)
 #: A spatial motion or force as ``(linear, angular)`` 3×1 ``SX`` parts.
 _SXMotion = tuple[ca.SX, ca.SX]
@@ -508,12 +390,12 @@ def _cross(a: ca.SX, b: ca.SX) -> ca.SX:
     )
 
 
-def _subspace(kind: _JointKind) -> tuple[ca.SX, ca.SX]:
+def _subspace(kind: JointKind) -> tuple[ca.SX, ca.SX]:
     """The joint's motion subspace ``S`` in its own frame, split ``(linear 3×nv, angular 3×nv)``
     (constant for every supported joint, so its bias acceleration ``c_J`` is zero)."""
-    if kind.family in ("revolute", "prismatic"):
+    if kind.family in ("revolute", "continuous", "prismatic"):
         S = np.zeros((6, 1))
-        rows = slice(3, 6) if kind.family == "revolute" else slice(0, 3)
+        rows = slice(0, 3) if kind.family == "prismatic" else slice(3, 6)
         S[rows, 0] = kind.axis
     elif kind.family == "translation":
         S = np.zeros((6, 3))
@@ -524,14 +406,14 @@ def _subspace(kind: _JointKind) -> tuple[ca.SX, ca.SX]:
     return _constant(S[:3]), _constant(S[3:])
 
 
-def _act_inv(M: _SXPose, m: _SXMotion) -> _SXMotion:
+def _act_inv(M: SXPose, m: _SXMotion) -> _SXMotion:
     """``M⁻¹ · m`` for a motion: ``(Rᵀ (v − p × ω), Rᵀ ω)``."""
     v, w = m
     Rt = M.R.T
     return ca.mtimes(Rt, v - _cross(M.p, w)), ca.mtimes(Rt, w)
 
 
-def _act_force(M: _SXPose, f: _SXMotion) -> _SXMotion:
+def _act_force(M: SXPose, f: _SXMotion) -> _SXMotion:
     """``M · f`` for a force: ``(R f, R n + p × R f)``."""
     Rf = ca.mtimes(M.R, f[0])
     return Rf, ca.mtimes(M.R, f[1]) + _cross(M.p, Rf)
@@ -555,7 +437,7 @@ def _inertia_times(inertia: pin.Inertia, m: _SXMotion) -> _SXMotion:
         return ca.SX(3, 1), ca.SX(3, 1)
     c = _constant(np.asarray(inertia.lever, dtype=float).reshape(3, 1))
     v, w = m
-    h = _snap(mass) * (v - _cross(c, w))
+    h = snap(mass) * (v - _cross(c, w))
     return h, ca.mtimes(_constant(I_c), w) + _cross(c, h)
 
 
@@ -599,10 +481,12 @@ class SymbolicModel:
         self.tool_frame = tool_frame
         self.q = ca.SX.sym("q", int(model.nq))
         self._frame_names = [f.name for f in model.frames]
-        self._placed: dict[int, _SXPose] = {0: _SXPose.identity()}  # oMi[parent] · placement
-        self._oMi: dict[int, _SXPose] = {0: _SXPose.identity()}
-        self._oMf: dict[int, _SXPose] = {}
-        self._liMi: dict[int, _SXPose] = {}  # jointPlacement · M_j(q)
+        # The kinematics: manip.codegen's trace of the model, lowered to SX of self.q.
+        self._tracer = KinematicTracer(model)
+        self._lowering = CasadiLowering(self._tracer.graph, self.q)
+        self._oMi: dict[int, SXPose] = {}
+        self._oMf: dict[int, SXPose] = {}
+        self._liMi: dict[int, SXPose] = {}  # jointPlacement · M_j(q)
         self._jacobians: dict[tuple[int, str], ca.SX] = {}
         self._functions: dict[tuple[Any, ...], ca.Function] = {}
         self._lock = threading.RLock()
@@ -657,62 +541,28 @@ class SymbolicModel:
         return np.array(pin.neutral(self.model), dtype=float)
 
     # -------------------------------------------------------------- kinematics
-    def _kind(self, j: int) -> _JointKind:
-        joint = self.model.joints[j]
-        kind = _joint_kind(joint)
-        if kind is None:
-            raise InvalidInput(
-                f"joint {self.model.names[j]!r} has type "
-                f"{joint.shortname().removeprefix('JointModel')}, which manip.symbolic does not "
-                f"support (supported: {_SUPPORTED})"
-            )
-        return kind
+    def _kind(self, j: int) -> JointKind:
+        """Joint ``j``'s kind (raises :class:`UnsupportedJoint` outside the traced families)."""
+        return traced_kind(self.model, j)
 
-    def _motion(self, j: int) -> _SXPose:
-        """The joint's motion ``M_j(q)``."""
-        kind = self._kind(j)
-        iq = int(self.model.joints[j].idx_q)
-        q = self.q
-        zero = ca.SX(3, 1)
-        if kind.family == "revolute":
-            if kind.unbounded:
-                c, s = q[iq], q[iq + 1]
-            else:
-                c, s = ca.cos(q[iq]), ca.sin(q[iq])
-            return _SXPose(_rotation(kind.axis, c, s), zero)
-        if kind.family == "prismatic":
-            return _SXPose(ca.SX.eye(3), ca.mtimes(_constant(np.reshape(kind.axis, (3, 1))), q[iq]))
-        if kind.family == "translation":
-            return _SXPose(ca.SX.eye(3), q[iq : iq + 3])
-        c, s = q[iq + 2], q[iq + 3]  # planar
-        R = ca.SX(3, 3)
-        R[0, 0], R[0, 1], R[1, 0], R[1, 1], R[2, 2] = c, -s, s, c, 1.0
-        p = ca.SX(3, 1)
-        p[0], p[1] = q[iq], q[iq + 1]
-        return _SXPose(R, p)
-
-    def _joint(self, j: int) -> _SXPose:
-        """``oMi[j]`` (memoised; built from the root)."""
+    def _joint(self, j: int) -> SXPose:
+        """``oMi[j]`` (memoised)."""
         found = self._oMi.get(j)
-        if found is not None:
-            return found
-        with self._lock:
-            chain = [int(k) for k in self.model.supports[j]]
-            for k in chain:
-                if k in self._oMi:
-                    continue
-                parent = self._oMi[int(self.model.parents[k])]
-                placed = parent.compose(_SXPose.constant(self.model.jointPlacements[k]))
-                self._placed[k] = placed
-                self._oMi[k] = placed.compose(self._motion(k))
-        return self._oMi[j]
+        if found is None:
+            with self._lock:  # the tracer and the lowering grow in place
+                found = self._oMi.get(j)
+                if found is None:
+                    found = self._oMi[j] = self._lowering.pose(self._tracer.joint_pose(j))
+        return found
 
-    def _frame(self, fid: int) -> _SXPose:
+    def _frame(self, fid: int) -> SXPose:
+        """``oMf[fid]`` (memoised)."""
         found = self._oMf.get(fid)
         if found is None:
-            frame = self.model.frames[fid]
-            found = self._joint(int(frame.parentJoint)).compose(_SXPose.constant(frame.placement))
-            self._oMf[fid] = found
+            with self._lock:  # the tracer and the lowering grow in place
+                found = self._oMf.get(fid)
+                if found is None:
+                    found = self._oMf[fid] = self._lowering.pose(self._tracer.frame_pose(fid))
         return found
 
     def joint_poses(self) -> list[ca.SX]:
@@ -789,45 +639,11 @@ class SymbolicModel:
         found = self._jacobians.get(key)
         if found is not None:
             return found
-        pose = self._frame(fid)
-        if reference == "local":
-            J_aligned = self.frame_jacobian(fid, "aligned")
-            Rt = pose.R.T
-            J = ca.vertcat(ca.mtimes(Rt, J_aligned[:3, :]), ca.mtimes(Rt, J_aligned[3:, :]))
-            self._jacobians[key] = J
-            return J
-        world = reference == "world"
-        parent = int(self.model.frames[fid].parentJoint)
-        J = ca.SX(6, self.nv)
-        p_f = pose.p
-        for j in [int(k) for k in self.model.supports[parent]][1:]:
-            kind = self._kind(j)
-            iv = int(self.model.joints[j].idx_v)
-            after = self._joint(j)
-            before = self._placed[j]
-            columns: list[tuple[ca.SX, ca.SX | None]] = []  # (linear, angular)
-
-            def rotational(w: ca.SX, origin: ca.SX) -> tuple[ca.SX, ca.SX]:
-                lin = ca.cross(origin, w) if world else ca.cross(w, p_f - origin)
-                return lin, w
-
-            if kind.family == "revolute":  # R_j a = R_before a: the rotation about a keeps a
-                a = _constant(np.reshape(kind.axis, (3, 1)))
-                columns.append(rotational(ca.mtimes(before.R, a), after.p))
-            elif kind.family == "prismatic":
-                a = _constant(np.reshape(kind.axis, (3, 1)))
-                columns.append((ca.mtimes(before.R, a), None))
-            elif kind.family == "translation":
-                columns.extend((after.R[:, c], None) for c in range(3))
-            else:  # planar: vx, vy, ω_z in the joint's moving frame
-                columns.append((after.R[:, 0], None))
-                columns.append((after.R[:, 1], None))
-                columns.append(rotational(after.R[:, 2], after.p))
-            for c, (lin, ang) in enumerate(columns):
-                J[:3, iv + c] = lin
-                if ang is not None:
-                    J[3:, iv + c] = ang
-        self._jacobians[key] = J
+        with self._lock:
+            J = self._jacobians.get(key)
+            if J is None:
+                J = self._lowering.matrix(self._tracer.frame_jacobian(fid, reference))
+                self._jacobians[key] = J
         return J
 
     def frame_error(
@@ -1057,13 +873,14 @@ class SymbolicModel:
         return self._function(("ik_step", fid), backend, build)
 
     # -------------------------------------------------------------- dynamics
-    def _local(self, j: int) -> _SXPose:
+    def _local(self, j: int) -> SXPose:
         """``liMi[j] = jointPlacement[j] · M_j(q)``: joint ``j``'s frame in its parent's."""
         found = self._liMi.get(j)
         if found is None:
-            with self._lock:
-                found = _SXPose.constant(self.model.jointPlacements[j]).compose(self._motion(j))
-                self._liMi[j] = found
+            with self._lock:  # the tracer and the lowering grow in place
+                found = self._liMi.get(j)
+                if found is None:
+                    found = self._liMi[j] = self._lowering.pose(self._tracer.local(j))
         return found
 
     def _rnea_expr(self, v: ca.SX, a: ca.SX, gravity: ca.SX, f_ext: ca.SX | None) -> ca.SX:
@@ -1123,7 +940,7 @@ class SymbolicModel:
         # Rotor inertias (model.armature), which pinocchio.rnea adds as armature ⊙ a.
         armature = np.asarray(model.armature, dtype=float).reshape(-1)
         for k in np.flatnonzero(armature):
-            tau[int(k)] += _snap(armature[k]) * a[int(k)]
+            tau[int(k)] += snap(armature[k]) * a[int(k)]
         return tau
 
     def _gravity_vector(self, gravity: Any) -> CasadiExpr:
@@ -1363,8 +1180,8 @@ def _sinc_terms(w: Any) -> tuple[Any, Any]:
     return a, b
 
 
-def _integrate_joint(kind: _JointKind, q: ca.SX, v: ca.SX) -> ca.SX:
-    if kind.family == "revolute" and kind.unbounded:
+def _integrate_joint(kind: JointKind, q: ca.SX, v: ca.SX) -> ca.SX:
+    if kind.family == "continuous":
         c, s, w = q[0], q[1], v[0]
         cw, sw = ca.cos(w), ca.sin(w)
         out = ca.vertcat(c * cw - s * sw, s * cw + c * sw)
@@ -1381,8 +1198,8 @@ def _integrate_joint(kind: _JointKind, q: ca.SX, v: ca.SX) -> ca.SX:
     return q + v
 
 
-def _difference_joint(kind: _JointKind, q0: ca.SX, q1: ca.SX) -> ca.SX:
-    if kind.family == "revolute" and kind.unbounded:
+def _difference_joint(kind: JointKind, q0: ca.SX, q1: ca.SX) -> ca.SX:
+    if kind.family == "continuous":
         c0, s0, c1, s1 = q0[0], q0[1], q1[0], q1[1]
         return ca.atan2(c0 * s1 - s0 * c1, c0 * c1 + s0 * s1)
     if kind.family == "planar":
@@ -1440,21 +1257,7 @@ def mirror(robot_or_model: Any) -> SymbolicModel:
 # ---------------------------------------------------------------------- compiled evaluation
 #: Compiler flags, tried in order (no fast-math: results stay IEEE, equal to the interpreted
 #: function to rounding). ``-march=native`` is safe: the processor is part of the cache key.
-C_FLAGS: tuple[tuple[str, ...], ...] = (
-    ("-O3", "-march=native", "-fno-math-errno"),
-    ("-O2",),
-)
-
-#: Bumped when the way libraries are built or loaded changes.
-_ABI = 1
-
-#: Loaded external Functions by library hash, for the whole process.
-_LOADED: dict[str, ca.Function] = {}
-#: (compiler id, source hash) pairs for which no flag set worked, with the reason.
-_FAILED: dict[tuple[str, str], str] = {}
-#: Library hashes (source, compiler, flags, …) that did not build, load or verify, with why.
-_BAD_BUILDS: dict[str, str] = {}
-_COMPILE_LOCK = threading.Lock()
+C_FLAGS: toolchain.FlagSets = toolchain.IEEE_FLAGS
 
 
 def cache_dir() -> Path:
@@ -1462,126 +1265,23 @@ def cache_dir() -> Path:
 
     ``$MANIP_CACHE_DIR`` defaults to ``$XDG_CACHE_HOME/manip``, else ``~/.cache/manip``.
     """
-    return _bf.cache_dir().parent / "symbolic"
+    return toolchain.cache_dir(casadi_compile.KIND)
 
 
 def compiler_available() -> bool:
     """Whether a C compiler is there for :func:`compiled`."""
-    return _bf.find_compiler() is not None
-
-
-def _compiler_id(cmd: list[str]) -> str:
-    try:
-        st = os.stat(cmd[0])
-        return f"{' '.join(cmd)}|{st.st_size}|{st.st_mtime_ns}"
-    except OSError:
-        return " ".join(cmd)
-
-
-_CPU_ID: str | None = None
-
-
-def _cpu_id() -> str:
-    global _CPU_ID
-    if _CPU_ID is None:
-        text = platform.machine() + platform.processor()
-        try:
-            with open("/proc/cpuinfo", encoding="utf-8", errors="replace") as fh:
-                for line in fh:
-                    if line.startswith(("model name", "flags", "Features", "CPU part")):
-                        text += line
-                    if not line.strip():
-                        break
-        except OSError:
-            pass
-        _CPU_ID = hashlib.sha256(text.encode()).hexdigest()[:16]
-    return _CPU_ID
-
-
-def _source(function: ca.Function) -> str:
-    gen = ca.CodeGenerator(f"{function.name()}.c", {"with_header": False, "casadi_real": "double"})
-    gen.add(function)
-    return gen.dump()
-
-
-def _build(source: str, cmd: list[str], flags: tuple[str, ...], path: Path) -> tuple[Path, str]:
-    """Compile ``source`` into ``path`` atomically: ``(path, "")`` or ``(path, why not)``; a
-    temporary folder is used when the cache folder is not writable."""
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        workdir = Path(tempfile.mkdtemp(prefix="build_", dir=path.parent))
-        final = path
-    except OSError:
-        workdir = Path(tempfile.mkdtemp(prefix="manip_symbolic_"))
-        final = workdir / path.name
-    c_file = workdir / (path.stem + ".c")
-    c_file.write_text(source, encoding="utf-8")
-    tmp_lib = workdir / path.name
-    args = [*cmd, *flags, "-shared", "-fPIC", "-o", str(tmp_lib), str(c_file), "-lm"]
-    try:
-        proc = subprocess.run(args, capture_output=True, text=True, timeout=300, check=False)
-    except (OSError, subprocess.SubprocessError) as exc:
-        shutil.rmtree(workdir, ignore_errors=True)
-        return final, f"{' '.join(args)}: {exc}"
-    if proc.returncode != 0 or not tmp_lib.exists():
-        shutil.rmtree(workdir, ignore_errors=True)
-        tail = (proc.stderr or proc.stdout or "").strip().splitlines()[-5:]
-        return final, f"{' '.join(args)}: exit status {proc.returncode}: {' | '.join(tail)}"
-    if final != tmp_lib:
-        try:
-            os.replace(tmp_lib, final)
-        except OSError:
-            final = tmp_lib
-        else:
-            shutil.rmtree(workdir, ignore_errors=True)
-    return final, ""
-
-
-def _verify(reference: ca.Function, candidate: ca.Function) -> str:
-    """``""`` when ``candidate`` agrees with ``reference`` at a random input, else why not."""
-    rng = np.random.default_rng(20261201)
-    args = [rng.uniform(-1.0, 1.0, reference.size_in(i)) for i in range(reference.n_in())]
-    try:
-        want = reference.call(args)
-        got = candidate.call(args)
-    except RuntimeError as exc:
-        return f"evaluation failed: {exc}"
-    for w, g in zip(want, got):
-        w, g = np.asarray(w.full()), np.asarray(g.full())
-        if w.shape != g.shape or not np.allclose(g, w, rtol=1e-9, atol=1e-12, equal_nan=True):
-            return "the compiled function disagrees with the interpreted one"
-    return ""
-
-
-def _library(
-    function: ca.Function, source: str, cmd: list[str], flags: tuple[str, ...], digest: str
-) -> tuple[ca.Function | None, str]:
-    """The verified external Function from the library ``digest`` (built if not on disk), or
-    ``(None, why not)``."""
-    path = cache_dir() / f"{function.name()}_{digest}.so"
-    if not path.exists():
-        path, why = _build(source, cmd, flags, path)
-        if why:
-            return None, why
-    try:
-        candidate = ca.external(function.name(), str(path))
-    except RuntimeError as exc:
-        lines = str(exc).strip().splitlines() or [""]
-        return None, f"{path}: cannot load ({lines[-1]})"
-    why = _verify(function, candidate)
-    if why:
-        return None, f"{path}: {why}"
-    return candidate, ""
+    return toolchain.find_compiler() is not None
 
 
 def compiled(function: ca.Function, *, required: bool = False) -> ca.Function:
     """The same ``casadi.Function`` backed by compiled C (CasADi code generation).
 
-    The C source comes from ``casadi.CodeGenerator``; it is compiled with the system C compiler
-    (:func:`manip.batch_fk.find_compiler`) into ``cache_dir()/NAME_HASH.so``, ``HASH`` covering
-    the source, the compiler (path, size, modification time), the flags (:data:`C_FLAGS`, tried
-    in order) and the processor, and loaded with ``casadi.external``; later calls (and later
-    processes) reuse it. A library is checked against ``function`` at a random input before use.
+    The C source comes from ``casadi.CodeGenerator``; manip's toolchain
+    (:mod:`manip.codegen.toolchain`) compiles it into ``cache_dir()/NAME_HASH.so``, ``HASH``
+    covering the source, the compiler (path, size, modification time), the flags
+    (:data:`C_FLAGS`, tried in order), the processor and the CasADi version, and it is loaded
+    with ``casadi.external``; later calls (and later processes) reuse it. A library is checked
+    against ``function`` at a random input before use (:mod:`manip.codegen.casadi_compile`).
 
     Args:
         function: Any CasADi Function that code generation supports (SX functions of the mirror,
@@ -1599,50 +1299,7 @@ def compiled(function: ca.Function, *, required: bool = False) -> ca.Function:
     """
     if not isinstance(function, ca.Function):
         raise InvalidInput(f"compiled: expected a casadi.Function, got {type(function).__name__}")
-    cmd = _bf.find_compiler()
-    if cmd is None:
-        if required:
-            raise CompilerNotFound(
-                "no C compiler for compiled CasADi functions: set $CC or install cc/gcc/clang "
-                "(or use backend='interpreted'/'auto')"
-            )
-        return function
-    try:
-        source = _source(function)
-    except RuntimeError as exc:
-        if required:
-            raise CompilationFailed(f"{function.name()}: code generation failed: {exc}") from None
-        return function
-    compiler = _compiler_id(cmd)
-    source_hash = hashlib.sha256(source.encode()).hexdigest()
-    errors: list[str] = []
-    with _COMPILE_LOCK:
-        failed = _FAILED.get((compiler, source_hash))
-        if failed is None:
-            for flags in C_FLAGS:
-                key_text = "\n".join(
-                    [source, compiler, " ".join(flags), _cpu_id(), ca.__version__, str(_ABI)]
-                )
-                digest = hashlib.sha256(key_text.encode()).hexdigest()[:20]
-                loaded = _LOADED.get(digest)
-                if loaded is not None:
-                    return loaded
-                bad = _BAD_BUILDS.get(digest)
-                if bad is not None:  # a flag set that did not work: go on to the next
-                    errors.append(bad)
-                    continue
-                candidate, why = _library(function, source, cmd, flags, digest)
-                if candidate is None:
-                    _BAD_BUILDS[digest] = why
-                    errors.append(why)
-                    continue
-                _LOADED[digest] = candidate
-                return candidate
-            failed = "; ".join(errors) or "unknown error"
-            _FAILED[(compiler, source_hash)] = failed
-    if required:
-        raise CompilationFailed(f"{function.name()}: {failed}")
-    return function
+    return casadi_compile.compile_function(function, required=required, flag_sets=C_FLAGS)
 
 
 # ---------------------------------------------------------------------- fast numeric calls

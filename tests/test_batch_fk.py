@@ -12,6 +12,9 @@ import pytest
 
 import manip.batch_fk as bf
 from manip.catalog import ARMS
+from manip.codegen import toolchain
+from manip.codegen.c_emit import batch_source
+from manip.codegen.trace import UnsupportedJoint, trace_frame
 from manip.errors import InvalidInput, ManipError
 from manip.kinematics import fk_batch as robot_fk_batch
 from manip.robot import Robot, load
@@ -103,7 +106,7 @@ def test_the_kinematics_entry_point_uses_the_robot_cache(robots):
     Q = random_q(robot.model, 50, seed=3)
     out = robot_fk_batch(robot, Q)
     np.testing.assert_allclose(out, reference(robot.model, robot.frame_id(), Q), rtol=0, atol=TOL)
-    assert any(isinstance(v, bf._Evaluator) for v in robot.cache.values())
+    assert any(isinstance(v, bf.Evaluator) for v in robot.cache.values())
     single = robot_fk_batch(robot, Q[0], "link3")  # one (nq,) row, another frame
     assert single.shape == (1, 4, 4)
     np.testing.assert_allclose(
@@ -181,7 +184,10 @@ def test_hand_built_model_with_continuous_unaligned_and_planar_joints(mobile, fr
 
 def test_unsupported_joint_falls_back_to_the_pinocchio_loop(mobile):
     fid = mobile.frame_id("behind_ball")
-    assert bf._trace(mobile.model, fid) is None
+    assert bf.evaluator(mobile.model, fid, mobile.cache).trace is None
+    assert "joint 'ball' has type Spherical" in bf.evaluator(mobile.model, fid, mobile.cache).unsupported
+    with pytest.raises(UnsupportedJoint, match="Spherical"):
+        trace_frame(mobile.model, fid)
     Q = mobile_q(mobile, 20, seed=6)
     check_all_backends(mobile.model, fid, Q, mobile.cache)
 
@@ -269,7 +275,7 @@ def test_no_compiler_auto_uses_numpy_and_compiled_raises(robots, monkeypatch):
             if how == "env":
                 mp.setenv("CC", "/nonexistent/bin/cc")
             else:
-                mp.setattr(bf, "find_compiler", lambda: None)
+                mp.setattr(toolchain, "find_compiler", lambda: None)
             cache: dict = {}  # fresh: no kernel loaded for this model yet
             with warnings.catch_warnings():
                 warnings.simplefilter("error")
@@ -293,8 +299,7 @@ def test_failing_compiler_auto_falls_back_and_compiled_raises(robots, monkeypatc
     model, fid = robot.model, robot.frame_id()
     monkeypatch.setenv("CC", false)
     monkeypatch.setenv("MANIP_CACHE_DIR", str(tmp_path))
-    monkeypatch.setattr(bf, "_LOADED", {})
-    monkeypatch.setattr(bf, "_FAILED", {})
+    monkeypatch.setattr(toolchain, "LIBRARIES", toolchain.LibraryRegistry())
     Q = random_q(model, 300, seed=4)
     cache: dict = {}
     with warnings.catch_warnings():
@@ -313,16 +318,14 @@ def test_a_library_that_disagrees_with_pinocchio_is_never_used(robots, monkeypat
     robot = get(robots, "planar3r")
     model, fid = robot.model, robot.frame_id()
     monkeypatch.setenv("MANIP_CACHE_DIR", str(tmp_path))
-    monkeypatch.setattr(bf, "_LOADED", {})
-    monkeypatch.setattr(bf, "_FAILED", {})
-    monkeypatch.setattr(bf, "_GOOD_FLAGS", {})
+    monkeypatch.setattr(toolchain, "LIBRARIES", toolchain.LibraryRegistry())
     checked = []
 
     def wrong(fn, model, frame_id):
         checked.append(fn)
         return "compiled kernel disagrees with Pinocchio (simulated)"
 
-    monkeypatch.setattr(bf, "_check_kernel", wrong)
+    monkeypatch.setattr(bf, "check_pose_kernel", wrong)
     Q = random_q(model, 300, seed=12)
     cache: dict = {}
     with pytest.raises(bf.CompilationFailed, match="simulated"):
@@ -338,7 +341,7 @@ def test_compiled_library_is_cached_on_disk_and_reused(robots, monkeypatch, tmp_
     robot = get(robots, "rpr")
     model, fid = robot.model, robot.frame_id()
     monkeypatch.setenv("MANIP_CACHE_DIR", str(tmp_path))
-    monkeypatch.setattr(bf, "_LOADED", {})
+    monkeypatch.setattr(toolchain, "LIBRARIES", toolchain.LibraryRegistry())
     Q = random_q(model, 100, seed=10)
     ref = reference(model, fid, Q)
     out = bf.fk_batch(model, fid, Q, cache={}, backend="compiled")
@@ -348,7 +351,7 @@ def test_compiled_library_is_cached_on_disk_and_reused(robots, monkeypatch, tmp_
     assert not list((tmp_path / "batch_fk").glob("build_*"))  # no leftovers
 
     # A new process (simulated: nothing loaded) finds it without running the compiler.
-    monkeypatch.setattr(bf, "_LOADED", {})
+    monkeypatch.setattr(toolchain, "LIBRARIES", toolchain.LibraryRegistry())
 
     def no_compiler(*args, **kwargs):
         raise AssertionError("the compiler ran although the library was cached")
@@ -357,16 +360,16 @@ def test_compiled_library_is_cached_on_disk_and_reused(robots, monkeypatch, tmp_
     cache: dict = {}
     out = bf.fk_batch(model, fid, Q, cache=cache, backend="compiled")
     np.testing.assert_allclose(out, ref, rtol=0, atol=TOL)
-    ev = next(v for v in cache.values() if isinstance(v, bf._Evaluator))
+    ev = next(v for v in cache.values() if isinstance(v, bf.Evaluator))
     assert ev.library == libs[0]
 
 
 @needs_cc
 def test_generated_source_folds_constants():
     robot = load("puma560")
-    trace = bf._trace(robot.model, robot.frame_id())
-    source = bf._c_source(trace)
+    trace = trace_frame(robot.model, robot.frame_id())
+    source = batch_source(trace)
     assert "2.220446049250313e-16" not in source  # URDF round-off snapped to 0
-    kinds = [trace.graph.nodes[n][0] for n in bf._live_nodes(trace)]
+    kinds = [trace.graph.nodes[n][0] for n in trace.live_nodes()]
     assert kinds.count("sin") == kinds.count("cos") == 6
     assert len(kinds) < 130  # a dense 4×4 product per joint would need > 6 × 100 operations

@@ -11,6 +11,9 @@ import pytest
 
 import manip.batch_fk as bf
 from manip.catalog import ARMS
+from manip.codegen import toolchain
+from manip.codegen.c_emit import batch_source
+from manip.codegen.trace import UnsupportedJoint, trace_frame
 from manip.errors import InvalidInput
 from manip.robot import Robot, load
 
@@ -227,7 +230,9 @@ def test_cos_sin_pairs_are_used_as_given_like_pinocchio(mobile):
 
 def test_unsupported_joint_falls_back_to_the_pinocchio_loop(mobile):
     fid = mobile.frame_id("behind_ball")
-    assert bf._trace(mobile.model, fid, jacobian=True) is None
+    assert bf.evaluator(mobile.model, fid, mobile.cache, jacobian=True).trace is None
+    with pytest.raises(UnsupportedJoint, match="Spherical"):
+        trace_frame(mobile.model, fid, jacobian=True)
     Q = random_q(mobile.model, 20, seed=6)
     check_all(mobile.model, fid, Q, mobile.cache)
     ball = mobile.model.joints[mobile.model.getJointId("ball")]
@@ -306,7 +311,7 @@ def test_pose_and_jacobian_evaluators_are_cached_separately(robots):
     # Two compiled kernels (poses; poses and Jacobians): the same formulas, though the C
     # compiler may contract them into fused multiply-adds differently (last-bit differences).
     np.testing.assert_allclose(bf.fk_batch(model, fid, Q, cache=cache), T, rtol=0, atol=1e-15)
-    kinds = sorted(ev.jacobian for ev in cache.values() if isinstance(ev, bf._Evaluator))
+    kinds = sorted(ev.jacobian for ev in cache.values() if isinstance(ev, bf.Evaluator))
     assert kinds == [False, True]
     bf.jacobian_batch(model, fid, Q, cache=cache)
     assert len(cache) == 2
@@ -339,7 +344,7 @@ def test_no_compiler_auto_uses_numpy_or_the_loop_and_compiled_raises(robots, mon
     model, fid = robot.model, robot.frame_id()
     Q = random_q(model, bf.SMALL_N_JACOBIAN + 10, seed=2)
     T_ref, J_ref = reference(model, fid, Q)
-    monkeypatch.setattr(bf, "find_compiler", lambda: None)
+    monkeypatch.setattr(toolchain, "find_compiler", lambda: None)
     cache: dict = {}
     with warnings.catch_warnings():
         warnings.simplefilter("error")
@@ -357,23 +362,21 @@ def test_no_compiler_auto_uses_numpy_or_the_loop_and_compiled_raises(robots, mon
 def test_the_jacobian_kernel_is_verified_against_pinocchio(robots, monkeypatch, tmp_path):
     robot = get(robots, "planar3r")
     model, fid = robot.model, robot.frame_id()
-    ev = bf._evaluator(model, fid, robot.cache, jacobian=True)
+    ev = bf.evaluator(model, fid, robot.cache, jacobian=True)
     kernel = ev.compiled()
     assert bf.compiled_available(model, fid, cache=robot.cache, jacobian=True)
-    assert bf._check_jacobian_kernel(kernel, model, fid) == ""
+    assert bf.check_jacobian_kernel(kernel, model, fid) == ""
 
     def wrong_jacobian(Q, outs):  # right pose, one wrong entry in J
         kernel(Q, outs)
         outs[1][:, 0, 0] += 1e-6
 
-    assert "disagrees" in bf._check_jacobian_kernel(wrong_jacobian, model, fid)
+    assert "disagrees" in bf.check_jacobian_kernel(wrong_jacobian, model, fid)
 
     # A library failing the Jacobian check is never used; auto falls back silently.
     monkeypatch.setenv("MANIP_CACHE_DIR", str(tmp_path))
-    monkeypatch.setattr(bf, "_LOADED", {})
-    monkeypatch.setattr(bf, "_FAILED", {})
-    monkeypatch.setattr(bf, "_GOOD_FLAGS", {})
-    monkeypatch.setattr(bf, "_check_jacobian_kernel", lambda fn, m, f: "disagrees (simulated)")
+    monkeypatch.setattr(toolchain, "LIBRARIES", toolchain.LibraryRegistry())
+    monkeypatch.setattr(bf, "check_jacobian_kernel", lambda fn, m, f: "disagrees (simulated)")
     Q = random_q(model, 300, seed=12)
     cache: dict = {}
     with pytest.raises(bf.CompilationFailed, match="simulated"):
@@ -389,10 +392,10 @@ def test_the_jacobian_kernel_is_verified_against_pinocchio(robots, monkeypatch, 
 @needs_cc
 def test_generated_jacobian_source_writes_two_arrays():
     robot = load("puma560")
-    trace = bf._trace(robot.model, robot.frame_id(), jacobian=True)
+    trace = trace_frame(robot.model, robot.frame_id(), jacobian=True)
     assert trace.widths == (16, 36)
-    source = bf._c_source(trace)
+    source = batch_source(trace)
     assert "void manip_batch(" in source and "manip_fk_batch" not in source
-    kinds = [trace.graph.nodes[n][0] for n in bf._live_nodes(trace)]
+    kinds = [trace.graph.nodes[n][0] for n in trace.live_nodes()]
     assert kinds.count("sin") == kinds.count("cos") == 6  # shared with the pose
     assert len(kinds) < 250

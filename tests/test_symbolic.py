@@ -14,6 +14,7 @@ import pytest
 import manip.batch_fk as bf
 import manip.symbolic as sym
 from manip.catalog import ARMS
+from manip.codegen import toolchain
 from manip.errors import FrameNotFound, InvalidInput, ManipError
 from manip.robot import Robot, load
 
@@ -542,7 +543,7 @@ def test_symbolic_expressions_work_in_an_ipopt_nlp(robots):
 def test_compiled_function_matches_and_is_cached_on_disk(robots, monkeypatch, tmp_path):
     robot = get(robots, "panda")
     monkeypatch.setenv("MANIP_CACHE_DIR", str(tmp_path))
-    monkeypatch.setattr(sym, "_LOADED", {})
+    monkeypatch.setattr(toolchain, "LIBRARIES", toolchain.LibraryRegistry())
     sm = sym.mirror(robot)
     f = sm.jacobian_function(None, "world")
     fc = sym.compiled(f, required=True)
@@ -557,7 +558,7 @@ def test_compiled_function_matches_and_is_cached_on_disk(robots, monkeypatch, tm
     assert check_against_pinocchio_with(fc_n, robot, "world", Q) <= TOL
     assert sym.compiled(f) is fc  # loaded once per process
     # A new process (simulated) loads the library without running the compiler.
-    monkeypatch.setattr(sym, "_LOADED", {})
+    monkeypatch.setattr(toolchain, "LIBRARIES", toolchain.LibraryRegistry())
 
     def no_compiler(*args, **kwargs):
         raise AssertionError("the compiler ran although the library was cached")
@@ -583,8 +584,8 @@ def check_against_pinocchio_with(f, robot, reference, Q) -> float:
 def test_no_compiler_falls_back_silently_or_raises_when_asked(robots, monkeypatch, tmp_path):
     robot = get(robots, "rpr")
     monkeypatch.setenv("MANIP_CACHE_DIR", str(tmp_path))
-    monkeypatch.setattr(sym, "_LOADED", {})
-    monkeypatch.setattr(bf, "find_compiler", lambda: None)
+    monkeypatch.setattr(toolchain, "LIBRARIES", toolchain.LibraryRegistry())
+    monkeypatch.setattr(toolchain, "find_compiler", lambda: None)
     sm = sym.SymbolicModel(robot.model, tool_frame="tool")
     f = sm.fk_function()
     assert not sym.compiler_available()
@@ -613,9 +614,7 @@ def test_failing_compiler_falls_back_or_raises(robots, monkeypatch, tmp_path):
         pytest.skip("no `false` program")
     monkeypatch.setenv("MANIP_CACHE_DIR", str(tmp_path))
     monkeypatch.setenv("CC", false.stdout.strip())
-    monkeypatch.setattr(sym, "_LOADED", {})
-    monkeypatch.setattr(sym, "_FAILED", {})
-    monkeypatch.setattr(sym, "_BAD_BUILDS", {})
+    monkeypatch.setattr(toolchain, "LIBRARIES", toolchain.LibraryRegistry())
     f = sym.SymbolicModel(get(robots, "planar3r").model).fk_function("tool")
     assert sym.compiled(f) is f
     with pytest.raises(bf.CompilationFailed, match="exit status"):
@@ -702,9 +701,7 @@ def test_mirror_is_cached_per_robot_and_accepts_models(robots):
 @needs_cc
 def test_a_flag_set_that_fails_is_skipped_not_retried(robots, monkeypatch, tmp_path):
     monkeypatch.setenv("MANIP_CACHE_DIR", str(tmp_path))
-    monkeypatch.setattr(sym, "_LOADED", {})
-    monkeypatch.setattr(sym, "_FAILED", {})
-    monkeypatch.setattr(sym, "_BAD_BUILDS", {})
+    monkeypatch.setattr(toolchain, "LIBRARIES", toolchain.LibraryRegistry())
     monkeypatch.setattr(sym, "C_FLAGS", (("--no-such-flag-for-manip",), ("-O1",)))
     f = sym.SymbolicModel(get(robots, "planar2r").model).fk_function("tool")
     fc = sym.compiled(f, required=True)
