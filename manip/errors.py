@@ -165,3 +165,17 @@ class ResourceLimitExceeded(InvalidInput):
 
 class ColladaError(SpecFileError):
     """A COLLADA mesh cannot be read by manip's own reader (the viewer's loader may still)."""
+
+
+class CompiledBackendError(ManipError):
+    """A compiled kernel was asked for and cannot be used."""
+
+
+class CompilerNotFound(CompiledBackendError):
+    """No C compiler: ``$CC`` is unset and none of ``cc``/``gcc``/``clang`` is on ``PATH``, or
+    ``$CC`` names a program that does not exist."""
+
+
+class CompilationFailed(CompiledBackendError):
+    """Generated code did not build, load or pass its check (the message says which, with the
+    end of the compiler's output)."""
