@@ -92,7 +92,19 @@ from numpy.typing import ArrayLike
 
 from .errors import InvalidInput
 from .robot import Robot
+from .safety import quote, require_count, require_memory
+from .safety.budget import format_count
 from .spatial import FloatArray
+from .validate import (
+    choice,
+    grid_shape,
+    integer,
+    number,
+    pair,
+    positive,
+    real_array,
+    require_json,
+)
 
 __all__ = [
     "GravityDistribution",
@@ -149,10 +161,12 @@ class Payload:
 
     def __post_init__(self) -> None:
         try:
-            mass = float(self.mass)  # type: ignore[arg-type]
-        except (TypeError, ValueError):
-            raise InvalidInput(f"payload mass must be a number [kg], got {self.mass!r}") from None
-        if not math.isfinite(mass) or mass < 0.0:
+            mass = number(self.mass, "payload mass [kg]")
+        except InvalidInput:
+            raise InvalidInput(
+                f"payload mass must be finite and ≥ 0 [kg], got {quote(self.mass)}"
+            ) from None
+        if mass < 0.0:
             raise InvalidInput(f"payload mass must be finite and ≥ 0 [kg], got {mass}")
         com = _finite_array(self.com, "payload com", (3,))
         if self.inertia is None:
@@ -171,7 +185,7 @@ class Payload:
                     "inequality"
                 )
         if self.frame is not None and not isinstance(self.frame, str):
-            raise InvalidInput(f"payload frame must be a frame name, got {self.frame!r}")
+            raise InvalidInput(f"payload frame must be a frame name, got {quote(self.frame)}")
         object.__setattr__(self, "mass", mass)
         object.__setattr__(self, "com", com)
         object.__setattr__(self, "inertia", inertia)
@@ -211,12 +225,12 @@ def add_payload(model: pin.Model, frame: str | int, payload: Payload) -> pin.Mod
     """
     if isinstance(frame, str):
         if not model.existFrame(frame):
-            raise InvalidInput(f"unknown frame {frame!r} for the payload")
+            raise InvalidInput(f"unknown frame {quote(frame)} for the payload")
         fid = int(model.getFrameId(frame))
     elif isinstance(frame, (int, np.integer)) and 0 <= int(frame) < len(model.frames):
         fid = int(frame)
     else:
-        raise InvalidInput(f"payload frame must be a name or an index, got {frame!r}")
+        raise InvalidInput(f"payload frame must be a name or an index, got {quote(frame)}")
     out = pin.Model(model)
     f = out.frames[fid]
     out.appendBodyToJoint(int(f.parentJoint), payload.spatial_inertia(), f.placement)
@@ -244,7 +258,7 @@ def with_payload(robot: Robot, payload: Payload | None) -> Robot:
     fid = robot.frame_id(payload.frame)
     model = add_payload(robot.model, fid, payload)
     where = robot.model.frames[fid].name
-    note = f"carrying a {payload.mass:g} kg payload at {where!r}"
+    note = f"carrying a {payload.mass:g} kg payload at {quote(where)}"
     return dataclasses.replace(
         robot,
         model=model,
@@ -253,11 +267,16 @@ def with_payload(robot: Robot, payload: Payload | None) -> Robot:
 
 
 # ---------------------------------------------------------------------- inputs
-def _finite_array(x: Any, what: str, shape: tuple[int, ...]) -> FloatArray:
+def _numbers(x: Any, what: str) -> FloatArray:
+    """``x`` as a real float array (complex, text and ragged input refused)."""
     try:
-        arr = np.asarray(x, dtype=float)
-    except (TypeError, ValueError):
-        raise InvalidInput(f"{what}: expected numbers, got {x!r}") from None
+        return real_array(x, what, finite=False)
+    except InvalidInput:
+        raise InvalidInput(f"{what}: expected real numbers, got {quote(x)}") from None
+
+
+def _finite_array(x: Any, what: str, shape: tuple[int, ...]) -> FloatArray:
+    arr = _numbers(x, what)
     if arr.size != math.prod(shape):
         raise InvalidInput(f"{what}: expected shape {shape}, got {arr.shape}")
     arr = arr.reshape(shape)
@@ -290,7 +309,7 @@ def configurations(robot: Robot, values: ArrayLike) -> FloatArray:
         InvalidInput: wrong width, non-finite values, or a joint (e.g. planar) whose
             configuration is not made of joint values.
     """
-    V = np.asarray(values, dtype=float)
+    V = _numbers(values, "joint values")
     single = V.ndim == 1
     V = np.atleast_2d(V)
     if V.ndim != 2 or V.shape[1] != robot.nv:
@@ -320,10 +339,7 @@ def configurations(robot: Robot, values: ArrayLike) -> FloatArray:
 
 def _samples(robot: Robot, q: ArrayLike, what: str = "q") -> tuple[FloatArray, bool]:
     """``(Q (N, nq), single)`` from joint values (nv per sample) or configurations (nq)."""
-    try:
-        arr = np.asarray(q, dtype=float)
-    except (TypeError, ValueError):
-        raise InvalidInput(f"{what}: expected numbers, got {q!r}") from None
+    arr = _numbers(q, what)
     single = arr.ndim == 1
     arr = np.atleast_2d(arr)
     if arr.ndim != 2 or arr.shape[1] not in (robot.nv, robot.nq) or arr.shape[0] == 0:
@@ -341,10 +357,7 @@ def _samples(robot: Robot, q: ArrayLike, what: str = "q") -> tuple[FloatArray, b
 
 def _rows(x: ArrayLike, n: int, width: int, what: str) -> FloatArray:
     """``x`` as ``(n, width)``: a single row is repeated."""
-    try:
-        arr = np.asarray(x, dtype=float)
-    except (TypeError, ValueError):
-        raise InvalidInput(f"{what}: expected numbers, got {x!r}") from None
+    arr = _numbers(x, what)
     if arr.ndim == 1 and arr.size == width:
         arr = np.broadcast_to(arr, (n, width))
     if arr.shape != (n, width):
@@ -579,34 +592,55 @@ def _json_limits(limits: FloatArray) -> list[float | None]:
     return [float(x) if math.isfinite(x) else None for x in limits]
 
 
-def _trajectory_times(trajectory: Any, times: ArrayLike | None, dt: float | None) -> FloatArray:
-    duration = getattr(trajectory, "duration", None)
+def _trajectory_times(
+    trajectory: Any, times: ArrayLike | None, dt: float | None, nv: int
+) -> FloatArray:
+    """The sample times of :func:`torque_profile`, checked (before ``dt``'s are made) against
+    the limits in force."""
     if times is not None:
         if dt is not None:
             raise InvalidInput("give times or dt, not both")
-        t = np.atleast_1d(np.asarray(times, dtype=float))
+        t = np.atleast_1d(_numbers(times, "times"))
         if t.ndim != 1 or t.size == 0 or not np.all(np.isfinite(t)):
             raise InvalidInput("times must be a non-empty 1-D array of finite times [s]")
         return t
+    duration = getattr(trajectory, "duration", None)
     try:
-        duration = float(duration)  # type: ignore[arg-type]
-    except (TypeError, ValueError):
+        duration = number(duration, "trajectory duration [s]", minimum=0.0)
+    except InvalidInput:
         raise InvalidInput(
-            f"trajectory must have a numeric duration [s], got {duration!r}"
+            f"trajectory duration must be finite and ≥ 0 [s], got {quote(duration)}"
         ) from None
-    if not math.isfinite(duration) or duration < 0.0:
-        raise InvalidInput(f"trajectory duration must be finite and ≥ 0 [s], got {duration}")
     if duration == 0.0:
         return np.zeros(1)
     if dt is None:
         return np.linspace(0.0, duration, DEFAULT_SAMPLES)
-    dt = float(dt)
-    if not (math.isfinite(dt) and dt > 0.0):
-        raise InvalidInput(f"dt must be a positive time step [s], got {dt}")
+    try:
+        dt = positive(dt, "dt")
+    except InvalidInput:
+        raise InvalidInput(f"dt must be a positive time step [s], got {quote(dt)}") from None
+    _check_profile(trajectory, duration / dt + 2.0, nv)  # arange's samples and the end
     t = np.arange(0.0, duration, dt)
     if duration - t[-1] > 1e-9 * dt:
         t = np.append(t, duration)
     return t
+
+
+def _profile_bytes(trajectory: Any, samples: float, nv: int) -> float:
+    """Bytes of a torque profile: the trajectory's samples (its ``sample_bytes(n)`` when it
+    has one, as :class:`manip.trajectory.Trajectory` does, else 8 (2 + 10 nv) per sample) and
+    the torques with their rows (16 nv per sample)."""
+    estimate = getattr(trajectory, "sample_bytes", None)
+    sampled = float(estimate(samples)) if callable(estimate) else 8.0 * samples * (2 + 10 * nv)
+    return sampled + 16.0 * samples * nv
+
+
+def _check_profile(trajectory: Any, samples: float, nv: int) -> None:
+    """Refuse a torque profile of ``samples`` times over the sample limit (one RNEA each) or
+    the memory limit (:func:`_profile_bytes`)."""
+    what = f"a torque profile of {format_count(samples)} samples"
+    require_count(samples, f"samples ({what})")
+    require_memory(_profile_bytes(trajectory, samples, nv), what)
 
 
 def _sampled(sample: Any, name: str, n: int, nv: int) -> FloatArray:
@@ -651,6 +685,8 @@ def torque_profile(
 
     Raises:
         InvalidInput: not a trajectory, a DOF mismatch, or bad times.
+        ResourceLimitExceeded: more samples than the sample limit, or their arrays (the
+            trajectory's ``sample_bytes`` and 16 nv bytes per sample) over the memory limit.
     """
     for attribute in ("duration", "dof", "sample"):
         if not hasattr(trajectory, attribute):
@@ -662,7 +698,8 @@ def torque_profile(
         raise InvalidInput(
             f"the trajectory has {trajectory.dof} joints, {robot.name} has {robot.nv}"
         )
-    t = _trajectory_times(trajectory, times, dt)
+    t = _trajectory_times(trajectory, times, dt, robot.nv)
+    _check_profile(trajectory, t.size, robot.nv)
     sample = trajectory.sample(t)
     n, nv = t.size, robot.nv
     q, qd, qdd = (_sampled(sample, k, n, nv) for k in ("q", "qd", "qdd"))
@@ -731,7 +768,14 @@ class GravityMap:
         return self.peak / self.effort_limit
 
     def to_dict(self, include_values: bool = True) -> dict[str, Any]:
-        """JSON-ready dict (arrays as nested lists, ``inf`` limits as ``None``)."""
+        """JSON-ready dict (arrays as nested lists, ``inf`` limits as ``None``).
+
+        Raises:
+            ResourceLimitExceeded: with ``include_values``, when the torque lists (≈ 152 bytes
+                per number on their way to JSON) exceed the memory limit.
+        """
+        if include_values:
+            require_json(self.torque.size, f"a {self.x.size}×{self.y.size} gravity map")
         out: dict[str, Any] = {
             "robot": self.robot,
             "joints": list(self.joints),
@@ -774,12 +818,10 @@ def _axis_range(
     robot: Robot, k: int, span: tuple[float, float] | None, limits: tuple[FloatArray, FloatArray]
 ) -> tuple[float, float]:
     if span is not None:
-        try:
-            lo, hi = (float(v) for v in span)
-        except (TypeError, ValueError):
-            raise InvalidInput(
-                f"range of joint {k + 1} must be (lower, upper), got {span!r}"
-            ) from None
+        values = _numbers(span, f"range of joint {k + 1}").reshape(-1)
+        if values.size != 2:
+            raise InvalidInput(f"range of joint {k + 1} must be (lower, upper), got {quote(span)}")
+        lo, hi = float(values[0]), float(values[1])
         if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
             raise InvalidInput(f"range of joint {k + 1} must be finite with lower < upper")
         return lo, hi
@@ -797,6 +839,38 @@ def _joint_of_dof(robot: Robot, k: int) -> int:
         if joint.idx_v <= k < joint.idx_v + joint.nv:
             return i
     raise InvalidInput(f"no joint owns DOF {k}")
+
+
+def _dof_pair(robot: Robot, joint_x: Any, joint_y: Any) -> tuple[int, int]:
+    """Two different DOF indices (0-based), or :class:`InvalidInput`."""
+    try:
+        i, j = (integer(v, "DOF index", minimum=0) for v in (joint_x, joint_y))
+    except InvalidInput:
+        raise InvalidInput(
+            f"joints must be DOF indices, got {quote(joint_x)}, {quote(joint_y)}"
+        ) from None
+    if i == j or not (i < robot.nv and j < robot.nv):
+        raise InvalidInput(
+            f"joint_x and joint_y must be two different DOF indices in 0…{robot.nv - 1}, "
+            f"got {quote(joint_x)}, {quote(joint_y)}"
+        )
+    return i, j
+
+
+def gravity_bytes(robot: Robot, samples: float) -> float:
+    """Bytes of gravity torques at ``samples`` configurations: the joint values, the torques,
+    their copy in the result or the absolute values, and the grids or percentiles' copy
+    (measured: 16 + 24 nv per map point, 8 + 24 nv per distribution sample), plus the
+    configurations when ``nq ≠ nv``."""
+    per = 16 + 24 * robot.nv + (8 * robot.nq if robot.nq != robot.nv else 0)
+    return float(samples) * per
+
+
+def _check_gravity(robot: Robot, samples: float, what: str) -> None:
+    """Refuse gravity torques at ``samples`` configurations (one Pinocchio call each) over the
+    sample or the memory limit."""
+    require_count(samples, f"configurations ({what})")
+    require_memory(gravity_bytes(robot, samples), what)
 
 
 def _default_values(robot: Robot, limits: tuple[FloatArray, FloatArray]) -> FloatArray:
@@ -835,30 +909,20 @@ def gravity_map(
 
     Raises:
         InvalidInput: bad joints, resolution, ranges or ``q``.
+        ResourceLimitExceeded: more grid points than the sample limit, or their arrays
+            (:func:`gravity_bytes`) over the memory limit.
     """
     limits = _value_limits(robot)
-    try:
-        i, j = int(joint_x), int(joint_y)
-    except (TypeError, ValueError):
-        raise InvalidInput(f"joints must be DOF indices, got {joint_x!r}, {joint_y!r}") from None
-    if i == j or not (0 <= i < robot.nv and 0 <= j < robot.nv):
-        raise InvalidInput(
-            f"joint_x and joint_y must be two different DOF indices in 0…{robot.nv - 1}, "
-            f"got {joint_x!r}, {joint_y!r}"
-        )
-    nx, ny = (resolution, resolution) if np.isscalar(resolution) else resolution  # type: ignore[misc]
-    nx, ny = int(nx), int(ny)
-    if nx < 2 or ny < 2:
-        raise InvalidInput(f"resolution must be at least 2 per axis, got {resolution!r}")
+    i, j = _dof_pair(robot, joint_x, joint_y)
+    nx, ny = grid_shape(resolution, "resolution", minimum=2)
+    _check_gravity(robot, float(nx) * ny, f"a {nx:,}×{ny:,} gravity map")
     q_fixed = (
         _default_values(robot, limits)
         if q is None
         else _finite_array(q, f"q (the {robot.nv} joint values held fixed)", (robot.nv,))
     )
-    (x0, x1), (y0, y1) = (
-        _axis_range(robot, i, ranges[0], limits),
-        _axis_range(robot, j, ranges[1], limits),
-    )
+    rx, ry = (None, None) if ranges is None else pair(ranges, "ranges (x range, y range)")
+    (x0, x1), (y0, y1) = _axis_range(robot, i, rx, limits), _axis_range(robot, j, ry, limits)
     x, y = np.linspace(x0, x1, nx), np.linspace(y0, y1, ny)
     X, Y = np.meshgrid(x, y)
     values = np.repeat(q_fixed[None, :], nx * ny, axis=0)
@@ -951,9 +1015,15 @@ def gravity_distribution(
 
     Returns:
         The :class:`GravityDistribution`.
+
+    Raises:
+        InvalidInput: bad ``samples`` or ``seed``, a prismatic joint without finite limits.
+        ResourceLimitExceeded: ``samples`` over the sample limit, or their arrays
+            (:func:`gravity_bytes`) over the memory limit.
     """
-    if isinstance(samples, bool) or not isinstance(samples, (int, np.integer)) or samples < 1:
-        raise InvalidInput(f"samples must be a positive integer, got {samples!r}")
+    samples = integer(samples, "samples")
+    seed = integer(seed, "seed", minimum=0)
+    _check_gravity(robot, samples, f"a gravity distribution of {format_count(samples)} samples")
     lower, upper = _value_limits(robot)
     kinds = robot.joint_types()
     for k in range(robot.nv):
@@ -1049,6 +1119,15 @@ class Simulation:
             "evaluations": self.evaluations,
             **{k: getattr(self, k).tolist() for k in ("t", "q", "qd", "tau")},
         }
+
+
+def _check_simulation(times: int, substeps: int, nv: int) -> None:
+    """Refuse a simulation whose fixed-step evaluations (``substeps > 0``) or outputs exceed
+    the limits in force."""
+    what = f"a simulation with {times:,} output times"
+    if substeps:
+        require_count(4.0 * substeps * (times - 1), f"ABA evaluations ({what}, RK4)")
+    require_memory(times * (120.0 + 40.0 * nv), what)
 
 
 TorqueInput = (
@@ -1151,11 +1230,16 @@ def simulate(
 
     Raises:
         InvalidInput: bad state, torques, times or method, or an integration failure.
+        ResourceLimitExceeded: the RK4 steps' ABA evaluations (``4 × substeps`` per output
+            interval) over the sample limit, or the output arrays (120 + 40 nv bytes per
+            output time) over the memory limit.
     """
-    if method not in METHODS:
-        raise InvalidInput(f"unknown integration method {method!r} (valid: {', '.join(METHODS)})")
-    if isinstance(substeps, bool) or not isinstance(substeps, (int, np.integer)) or substeps < 1:
-        raise InvalidInput(f"substeps must be a positive integer, got {substeps!r}")
+    choice(method, "integration method", METHODS)
+    try:
+        substeps = integer(substeps, "substeps")
+    except InvalidInput:
+        raise InvalidInput(f"substeps must be a positive integer, got {quote(substeps)}") from None
+    rtol, atol = positive(rtol, "rtol"), positive(atol, "atol")
     nv = robot.nv
     bad = _no_chart(robot)
     if bad is not None:
@@ -1163,9 +1247,10 @@ def simulate(
     x0 = np.concatenate(
         [_finite_array(q0, "q0 (joint values)", (nv,)), _finite_array(qd0, "qd0", (nv,))]
     )
-    times = np.asarray(t, dtype=float).reshape(-1)
+    times = _numbers(t, "t").reshape(-1)
     if times.size < 2 or not np.all(np.isfinite(times)) or not np.all(np.diff(times) > 0):
         raise InvalidInput("t must hold at least 2 finite, strictly increasing times [s]")
+    _check_simulation(times.size, substeps if method == "rk4" else 0, nv)
     torque = _torque_function(tau, nv)
     model = _model(robot, payload, gravity)
     data = model.createData()

@@ -53,9 +53,22 @@ import pinocchio as pin
 from numpy.typing import ArrayLike
 
 from .errors import InvalidInput
-from .jacobians import TASK_ROWS, jacobian, poses_and_jacobians, task_rows
+from .jacobians import TASK_ROWS, jacobian, poses_and_jacobians
 from .robot import Robot
+from .safety import quote, require_count, require_memory
+from .safety.budget import format_count
 from .spatial import FloatArray
+from .validate import (
+    choice,
+    fits,
+    grid_shape,
+    integer,
+    number,
+    pair,
+    positive,
+    real_array,
+    require_json,
+)
 
 #: Smallest singular value below which a task Jacobian counts as rank deficient.
 SINGULAR_TOL = 1e-6
@@ -65,6 +78,18 @@ KIND_TOL = 1e-6
 HESSIAN_STEP = 1e-5
 
 MEASURES = ("sigma_min", "manipulability", "inverse_condition", "det")
+
+#: Configurations per block of :func:`batch_measures` (poses, Jacobians and their SVDs).
+MEASURE_CHUNK = 65536
+
+
+def measure_bytes(points: float, robot: Robot, chunk: int = MEASURE_CHUNK) -> float:
+    """Bytes of the measures at ``points`` configurations (:func:`batch_measures` with the
+    configurations and the grids of a map): ≈ 100 + 8 nq per point, plus one block of poses,
+    Jacobians and singular values, 8 (24 + 12 nv) per row (measured: 149 per point and 640 per
+    block row for the PUMA 560, 149 and 739 for the Panda)."""
+    rows = min(float(points), float(chunk))
+    return float(points) * (100 + 8 * robot.nq) + rows * 8 * (24 + 12 * robot.nv)
 
 
 # ---------------------------------------------------------------------- task spaces
@@ -98,9 +123,9 @@ def default_task(robot: Robot, frame: str | None = None) -> str:
 
 
 def _resolve_task(robot: Robot, task: str | None, frame: str | None) -> str:
-    task = default_task(robot, frame) if task is None else task
-    task_rows(task)
-    return task
+    if task is None:
+        return default_task(robot, frame)
+    return choice(task, "task space", tuple(TASK_ROWS))
 
 
 # ---------------------------------------------------------------------- measures
@@ -129,8 +154,13 @@ class Measures:
 
 
 def measures_of(J: ArrayLike, tol: float = SINGULAR_TOL) -> Measures:
-    """:class:`Measures` of a Jacobian (any shape)."""
-    J = np.asarray(J, dtype=float)
+    """:class:`Measures` of a Jacobian (any ``m × n`` shape).
+
+    Raises:
+        InvalidInput: ``J`` not a finite real matrix, or ``tol`` not positive.
+    """
+    J = real_array(J, "J", (None, None))
+    tol = positive(tol, "tol")
     m, n = J.shape
     s = np.linalg.svd(J, compute_uv=False) if J.size else np.zeros(0)
     smax = float(s[0]) if s.size else 0.0
@@ -220,8 +250,7 @@ def analyse(
     Returns:
         The :class:`Singularity` report.
     """
-    if not tol > 0 or not kind_tol > 0:
-        raise InvalidInput("tol and kind_tol must be positive")
+    tol, kind_tol = positive(tol, "tol"), positive(kind_tol, "kind_tol")
     task = _resolve_task(robot, task, frame)
     frame_name = frame or robot.tool_frame
     q = robot.check_q(q, limits="ignore")
@@ -395,7 +424,7 @@ def wrist_factors(robot: Robot, q: ArrayLike) -> dict[str, float]:
     structure = _wrist_structure(robot)
     if structure is None:
         return {}
-    q = np.asarray(q, dtype=float)
+    q = real_array(q, "q", (robot.nq,))
     lines = _axis_lines(robot, q, [1, 2, 3, 4, 5, 6])
     (p1, z1), (p2, z2), (p3, z3), (_, z4), (_, z5), (_, z6) = lines
     w = _closest_point(lines[3:])[0]
@@ -443,6 +472,7 @@ def ellipsoids(
 
     A singular value below ``tol`` gives an infinite force radius (the structure holds any
     force along that direction)."""
+    tol = positive(tol, "tol")
     task = _resolve_task(robot, task, frame)
     J = jacobian(robot, q, frame)[list(TASK_ROWS[task])]
     U, s, _ = np.linalg.svd(J)
@@ -460,15 +490,33 @@ def batch_measures(
     *,
     task: str | None = None,
     frame: str | None = None,
-    chunk: int = 65536,
+    chunk: int = MEASURE_CHUNK,
 ) -> dict[str, FloatArray]:
     """Measures at N configurations: ``sigma_min``, ``sigma_max``, ``manipulability``,
     ``inverse_condition`` and, for a square task Jacobian, the signed ``det``; arrays of length
-    N."""
+    N.
+
+    Args:
+        robot: The robot.
+        Q: Configurations ``(N, nq)`` (or one, ``(nq,)``).
+        task: Task space (default :func:`default_task`).
+        frame: Frame name; the tool frame by default.
+        chunk: Configurations per block of poses and Jacobians.
+
+    Raises:
+        InvalidInput: ``Q`` not real configurations of the robot's width, a bad ``chunk``.
+        ResourceLimitExceeded: the arrays (:func:`measure_bytes`) over the memory limit.
+    """
     task = _resolve_task(robot, task, frame)
     rows = list(TASK_ROWS[task])
-    Q = np.asarray(Q, dtype=float)
+    Q = real_array(Q, "Q (configurations)")
+    chunk = integer(chunk, "chunk")
+    if Q.ndim not in (1, 2) or Q.shape[-1] != robot.nq:
+        raise InvalidInput(f"Q must have shape (N, {robot.nq}) or ({robot.nq},), got {Q.shape}")
     n = Q.shape[0] if Q.ndim == 2 else 1
+    nbytes = measure_bytes(n, robot, chunk)
+    if not fits(nbytes=nbytes):  # (called per point by the searches: no message unless needed)
+        require_memory(nbytes, f"the measures at {n:,} configurations")
     m, nv = len(rows), robot.nv
     out = {
         key: np.empty(n)
@@ -540,7 +588,15 @@ class SingularityMap:
     everywhere_singular: bool = False
 
     def to_dict(self, include_values: bool = True) -> dict[str, Any]:
-        """JSON-ready dict (arrays as nested lists)."""
+        """JSON-ready dict (arrays as nested lists).
+
+        Raises:
+            ResourceLimitExceeded: with ``include_values``, when the lists of the maps (≈ 152
+                bytes per number on their way to JSON) exceed the memory limit.
+        """
+        if include_values:
+            size = sum(v.size for v in self.values.values())
+            require_json(size, f"the {len(self.values)} maps of {self.x.size}×{self.y.size} points")
         out: dict[str, Any] = {
             "robot": self.robot,
             "frame": self.frame,
@@ -577,8 +633,8 @@ class SingularityMap:
 
 def _grid_range(robot: Robot, joint: int, span: tuple[float, float] | None) -> tuple[float, float]:
     if span is not None:
-        lo, hi = (float(v) for v in span)
-        if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
+        lo, hi = _span(span, joint)
+        if not lo < hi:
             raise InvalidInput(f"range of joint {joint + 1} must be finite with lower < upper")
         return lo, hi
     lo, hi = float(robot.lower[joint]), float(robot.upper[joint])
@@ -588,6 +644,16 @@ def _grid_range(robot: Robot, joint: int, span: tuple[float, float] | None) -> t
     if not (math.isfinite(lo) and math.isfinite(hi)):
         raise InvalidInput(f"joint {joint + 1} has no finite limits: give a range")
     return lo, hi
+
+
+def _span(span: Any, joint: int) -> tuple[float, float]:
+    """``(lower, upper)`` of a range given for a map axis: two finite numbers."""
+    values = real_array(span, f"range of joint {joint + 1}", finite=False).reshape(-1)
+    if values.size != 2 or not np.all(np.isfinite(values)):
+        raise InvalidInput(
+            f"range of joint {joint + 1} must be finite with lower < upper, got {quote(span)}"
+        )
+    return float(values[0]), float(values[1])
 
 
 def singularity_map(
@@ -618,27 +684,25 @@ def singularity_map(
 
     Returns:
         The :class:`SingularityMap`.
+
+    Raises:
+        InvalidInput: bad joints, resolution, ranges, task, tolerances or ``q_fixed``.
+        ResourceLimitExceeded: more grid points than the sample limit, or arrays
+            (:func:`measure_bytes` of the grid, 16 bytes per point more for the grids of the
+            two joints) over the memory limit.
     """
     if robot.nq != robot.nv:
         raise InvalidInput("singularity maps need joints with one coordinate each")
     task = _resolve_task(robot, task, frame)
-    try:
-        i, j = (int(v) for v in joints)
-    except (TypeError, ValueError):
-        raise InvalidInput(f"joints must be two joint indices, got {joints!r}") from None
-    if i == j or not (0 <= i < robot.nv and 0 <= j < robot.nv):
-        raise InvalidInput(
-            f"joints must be two different indices in 0…{robot.nv - 1} (1…{robot.nv} on the "
-            f"command line), got {joints!r}"
-        )
-    nx, ny = (resolution, resolution) if np.isscalar(resolution) else resolution
-    nx, ny = int(nx), int(ny)
-    if nx < 3 or ny < 3:
-        raise InvalidInput(f"resolution must be at least 3 per axis, got {resolution!r}")
+    i, j = _joint_pair(robot, joints)
+    nx, ny = grid_shape(resolution, "resolution", minimum=3)
+    tol, bisection_tol = positive(tol, "tol"), positive(bisection_tol, "bisection_tol")
+    _check_map(robot, nx, ny)
     if q_fixed is None:
         q_fixed = np.clip(np.zeros(robot.nq), robot.lower, robot.upper)
     q_fixed = robot.check_q(q_fixed, limits="ignore")
-    (x0, x1), (y0, y1) = _grid_range(robot, i, ranges[0]), _grid_range(robot, j, ranges[1])
+    rx, ry = (None, None) if ranges is None else pair(ranges, "ranges (x range, y range)")
+    (x0, x1), (y0, y1) = _grid_range(robot, i, rx), _grid_range(robot, j, ry)
     x, y = np.linspace(x0, x1, nx), np.linspace(y0, y1, ny)
     X, Y = np.meshgrid(x, y)  # (ny, nx)
     Q = np.repeat(q_fixed[None, :], nx * ny, axis=0)
@@ -664,6 +728,29 @@ def singularity_map(
     else:
         result.points = _minimum_points(robot, result, tol)
     return result
+
+
+def _joint_pair(robot: Robot, joints: Any) -> tuple[int, int]:
+    """Two different joint indices (0-based) of the robot, or :class:`InvalidInput`."""
+    try:
+        i, j = (integer(v, "joint index", minimum=0) for v in joints)
+    except (TypeError, ValueError, InvalidInput):
+        raise InvalidInput(f"joints must be two joint indices, got {quote(joints)}") from None
+    if i == j or not (i < robot.nv and j < robot.nv):
+        raise InvalidInput(
+            f"joints must be two different indices in 0…{robot.nv - 1} (1…{robot.nv} on the "
+            f"command line), got {quote(joints)}"
+        )
+    return i, j
+
+
+def _check_map(robot: Robot, nx: int, ny: int) -> None:
+    """Refuse a map of ``nx × ny`` points over the sample limit (each is a pose, a Jacobian and
+    an SVD) or the memory limit."""
+    points = float(nx) * float(ny)
+    what = f"a {nx:,}×{ny:,} singularity map"
+    require_count(points, f"grid points ({what})")
+    require_memory(measure_bytes(points, robot) + 16 * points, what)
 
 
 def _grid_configurations(smap: SingularityMap, xy: FloatArray) -> FloatArray:
@@ -699,8 +786,8 @@ def _bisect(
     a, b = a.copy(), b.copy()
     at_a, at_b = fa == 0, (fb == 0) & (fa != 0)
     width = float(np.linalg.norm(b - a, axis=1).max())
-    steps = int(np.ceil(np.log2(max(width, tol) / tol))) + 1
-    for _ in range(min(steps, 80)):
+    steps = min(80.0, float(np.ceil(np.log2(max(width, tol) / tol))) + 1)  # (a tiny tol: ∞)
+    for _ in range(int(steps)):
         mid = 0.5 * (a + b)
         fm = _det_at(robot, smap, mid)  # inside, the sign alone decides (to rounding)
         left = (np.sign(fm) == np.sign(fa)) & (fa != 0)
@@ -844,9 +931,22 @@ def distribution(
         task: Task space.
         frame: Frame name.
         near_tol: A sample is "near a singularity" when its inverse condition is below this.
+
+    Raises:
+        InvalidInput: bad ``samples``, ``seed``, ``near_tol`` or task, or a joint without
+            finite limits.
+        ResourceLimitExceeded: ``samples`` over the sample limit, or their arrays
+            (:func:`measure_bytes`, 8 bytes per sample more for the percentiles' sorted copy)
+            over the memory limit.
     """
-    if samples < 1:
-        raise InvalidInput(f"samples must be positive, got {samples}")
+    samples = integer(samples, "samples")
+    seed = integer(seed, "seed", minimum=0)
+    near_tol = number(near_tol, "near_tol", minimum=0.0)
+    require_count(samples, "configurations of the singularity distribution")
+    require_memory(
+        measure_bytes(samples, robot) + 8.0 * samples,
+        f"a singularity distribution over {format_count(samples)} configurations",
+    )
     lower, upper = robot.lower, robot.upper
     if robot.nq != robot.nv or not (np.all(np.isfinite(lower)) and np.all(np.isfinite(upper))):
         raise InvalidInput("sampling the joint space needs finite limits on one-coordinate joints")
@@ -872,6 +972,10 @@ def distribution(
         percentiles=percentiles,
         histograms=histograms,
     )
+
+
+#: SLSQP iterations per start of :func:`nearest_singularity`.
+NEAREST_ITERATIONS = 200
 
 
 @dataclass(frozen=True)
@@ -908,10 +1012,23 @@ def nearest_singularity(
     Minimises ``‖q' − q‖²`` subject to ``det J_task(q') = 0`` (square task) or
     ``σ_min(J_task(q')) = 0`` with SLSQP inside the joint limits, from q and from ``restarts``
     perturbed starts; the closest singular result wins. It is a local search: "nearest found".
+
+    Raises:
+        InvalidInput: bad ``q``, task, ``tol``, ``restarts`` or ``seed``.
+        ResourceLimitExceeded: the Jacobian evaluations of the searches (``(restarts + 1) ×``
+            :data:`NEAREST_ITERATIONS` ``× (nv + 2)``: SLSQP differentiates the constraint
+            numerically) over the sample limit.
     """
     from scipy.optimize import minimize
 
     task = _resolve_task(robot, task, frame)
+    tol = positive(tol, "tol")
+    restarts = integer(restarts, "restarts", minimum=0)
+    seed = integer(seed, "seed", minimum=0)
+    require_count(
+        (restarts + 1.0) * NEAREST_ITERATIONS * (robot.nv + 2),
+        f"Jacobian evaluations ({restarts:,} restarts of the nearest-singularity search)",
+    )
     q0 = robot.check_q(q, limits="ignore")
     rows = list(TASK_ROWS[task])
     square = len(rows) == robot.nv
@@ -938,7 +1055,7 @@ def nearest_singularity(
             method="SLSQP",
             bounds=list(zip(lower, upper)),
             constraints=[{"type": "eq", "fun": g}],
-            options={"ftol": 1e-14, "maxiter": 200},
+            options={"ftol": 1e-14, "maxiter": NEAREST_ITERATIONS},
         )
         x = np.clip(res.x, lower, upper)
         if measures_of(jacobian(robot, x, frame)[rows], tol).rank < len(rows):

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 import math
+import time
 from types import SimpleNamespace
 
 import numpy as np
@@ -16,8 +17,9 @@ import manip
 import manip.dynamics as dyn
 import manip.symbolic as sym
 from manip.catalog import ARMS, PLANAR2R_L1, PLANAR2R_L2
-from manip.errors import FrameNotFound, InvalidInput
+from manip.errors import FrameNotFound, InvalidInput, ResourceLimitExceeded
 from manip.robot import Robot
+from manip.safety import resource_limits
 
 ROBOTS = [*ARMS, "erd:panda", "erd:ur5"]
 G = 9.81
@@ -396,7 +398,7 @@ def test_gravity_distribution_is_seeded_and_compares_with_limits(robots):
     np.testing.assert_allclose(dist.ratio, dist.peak / np.array([150, 150, 150, 28, 28, 28]))
     assert np.all((0.0 <= dist.fraction_over) & (dist.fraction_over <= 1.0))
     json.dumps(dist.to_dict(), allow_nan=False)
-    with pytest.raises(InvalidInput, match="samples must be a positive integer"):
+    with pytest.raises(InvalidInput, match="samples must be at least 1"):
         dyn.gravity_distribution(robot, 0)
 
 
@@ -519,3 +521,68 @@ def test_gravity_map_png(tmp_path):
     import matplotlib.pyplot as plt
 
     plt.close(fig)
+
+
+# ---------------------------------------------------------------------- resource limits
+def refused(call, match):
+    """``call()`` raises ResourceLimitExceeded within a second, the estimate in the message."""
+    start = time.perf_counter()
+    with pytest.raises(ResourceLimitExceeded, match=match) as info:
+        call()
+    assert time.perf_counter() - start < 1.0
+    assert "over the limit of" in str(info.value) and not info.value.estimate <= info.value.limit
+    return info.value
+
+
+def test_huge_gravity_maps_and_samples_are_refused_at_once(robots):
+    robot = get(robots, "puma560")
+    refused(lambda: dyn.gravity_map(robot, 1, 2, resolution=100_000),
+            "10,000,000,000 configurations \\(a 100,000×100,000 gravity map\\)")
+    with resource_limits(samples=1e11):
+        refused(lambda: dyn.gravity_map(robot, 1, 2, resolution=100_000), "TiB of memory")
+    refused(lambda: dyn.gravity_distribution(robot, 10**12), "gravity distribution")
+    with resource_limits(memory="1M"):
+        refused(lambda: dyn.gravity_map(robot, 1, 2, resolution=200), "200×200 gravity map")
+    gmap = dyn.gravity_map(robot, 1, 2, resolution=(21, 11))  # a normal map still works
+    with resource_limits(memory="8K"):
+        refused(gmap.to_dict, "the JSON of a 21×11 gravity map")
+        assert "torque" not in gmap.to_dict(include_values=False)
+
+
+def test_dense_torque_profiles_and_long_simulations_are_refused(robots):
+    robot = get(robots, "puma560")
+    refused(lambda: dyn.torque_profile(robot, puma_sine(robot), dt=1e-12), "torque profile")
+    refused(lambda: dyn.torque_profile(robot, puma_sine(robot), dt=5e-324), "torque profile")
+    with resource_limits(memory="1M"):
+        refused(lambda: dyn.torque_profile(robot, puma_sine(robot), times=np.linspace(0, 1, 10**5)),
+                "torque profile of 100,000 samples would need")
+    z = np.zeros(6)
+    refused(lambda: dyn.simulate(robot, z, z, z, [0.0, 1.0], substeps=10**9), "ABA evaluations")
+    with resource_limits(memory="64K"):
+        refused(lambda: dyn.simulate(robot, z, z, z, np.linspace(0, 1, 10**4)), "simulation")
+
+
+@pytest.mark.parametrize(
+    "call, message",
+    [
+        (lambda r: dyn.gravity_map(r, 1, 2, resolution=2.5), "resolution must be at least 2"),
+        (lambda r: dyn.gravity_map(r, 1, 2, resolution=(5,)), "one integer or two"),
+        (lambda r: dyn.gravity_map(r, 1.5, 2), "joints must be DOF indices"),
+        (lambda r: dyn.gravity_map(r, 1, 2, ranges=((0.0, 1.0), 3)), "range of joint 3"),
+        (lambda r: dyn.gravity_map(r, 1, 2, ranges=5), "ranges .* must be a pair"),
+        (lambda r: dyn.gravity_distribution(r, 2.5), "samples must be an integer"),
+        (lambda r: dyn.gravity_distribution(r, 10, seed=-2), "seed must be at least 0"),
+        (lambda r: dyn.inverse_dynamics(r, np.zeros(6) + 1j, np.zeros(6), np.zeros(6)), "real"),
+        (lambda r: dyn.gravity_torques(r, [["a"] * 6]), "q: expected real numbers"),
+        (lambda r: dyn.torque_profile(r, puma_sine(r), dt="fast"), "dt must be a positive"),
+        (lambda r: dyn.simulate(r, np.zeros(6), np.zeros(6), np.zeros(6), [0, 1], method=["rk4"]),
+         "unknown integration method"),
+        (lambda r: dyn.simulate(r, np.zeros(6), np.zeros(6), np.zeros(6), [0, 1], rtol=0.0),
+         "rtol must be > 0"),
+        (lambda r: dyn.Payload(mass=1j), "payload mass must be finite"),
+    ],
+)
+def test_bad_arguments_are_invalid_input(robots, call, message):
+    with pytest.raises(InvalidInput, match=message) as info:
+        call(get(robots, "puma560"))
+    assert not isinstance(info.value, ResourceLimitExceeded)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+import time
 
 import numpy as np
 import pytest
@@ -11,10 +12,11 @@ import pytest
 import manip
 from manip import ik
 from manip.cli import main
-from manip.errors import FrameNotFound, InvalidInput
+from manip.errors import FrameNotFound, InvalidInput, ResourceLimitExceeded
 from manip.ik.constrained import Constraint, solve_constrained
 from manip.ik.result import angular_distance
 from manip.kinematics import fk
+from manip.safety import resource_limits
 from manip.spatial import matrix_to_rpy, rot_z, transform
 
 TOL = 1e-6
@@ -63,13 +65,15 @@ def test_result_fields_and_json():
         "position_error",
         "orientation_error",
         "solver",
-        "time_s",
         "iterations",
         "restarts",
         "reason",
         "solutions",
     } <= set(data)
-    assert data["success"] and data["reason"] == "converged" and data["time_s"] > 0
+    assert data["success"] and data["reason"] == "converged"
+    assert "time_s" not in data and "timings" not in data  # the same inputs, the same dict
+    assert res.to_dict(timings=True)["timings"]["time_s"] == res.time > 0
+    assert ik.solve(robot, T).to_dict() == data
     json.dumps(data, allow_nan=False)
 
 
@@ -262,10 +266,11 @@ def test_cli_ik(capsys):
         "position_error",
         "orientation_error",
         "solver",
-        "time_s",
         "solutions",
     } <= set(data)
     np.testing.assert_allclose(fk(robot, data["q"]), T, atol=1e-6)
+    main(["ik", "puma560", "--pose", str(x), str(y), str(z), str(r), str(p), str(w), "--json"])
+    assert capsys.readouterr().out == out  # no wall-clock time: identical runs, identical bytes
     code = main(
         [
             "ik",
@@ -291,3 +296,66 @@ def test_cli_ik(capsys):
     code = main(["ik", "puma560", "--pose", "0.5", "0", "0", "0", "0", "nan"])
     err = capsys.readouterr().err
     assert code == 2 and len(err.strip().splitlines()) == 1
+
+
+# ---------------------------------------------------------------------- resource limits
+def refused(call, match):
+    """``call()`` raises ResourceLimitExceeded within a second, the estimate in the message."""
+    start = time.perf_counter()
+    with pytest.raises(ResourceLimitExceeded, match=match) as info:
+        call()
+    assert time.perf_counter() - start < 1.0
+    assert "over the limit of" in str(info.value) and not info.value.estimate <= info.value.limit
+    return info.value
+
+
+def test_absurd_start_and_restart_counts_are_refused_at_once():
+    robot = manip.load("puma560")
+    T = fk(robot, robot.configuration("qn"))
+    refused(lambda: ik.solve_all(robot, T, starts=10**9), "IK iterations \\(1,000,000,000 IK")
+    refused(lambda: ik.solve(robot, T, max_restarts=10**9), "IK iterations \\(an IK solve\\)")
+    refused(lambda: ik.solve(robot, T, max_iter=10**12, max_restarts=0), "IK iterations")
+    refused(lambda: ik.solve_batch(robot, T[None], retries=40), "after 40 retry rounds")
+    refused(lambda: ik.solve_path(robot, np.repeat(T[None], 3, 0), max_iter=10**9),
+            "3 path targets")
+    refused(lambda: solve_constrained(robot, T, max_restarts=10**9), "IPOPT iterations")
+    with resource_limits(memory="1M"):
+        exc = refused(lambda: ik.solve_all(robot, T, starts=100_000), "100,000 IK starts")
+        assert exc.option == "memory"
+        refused(lambda: ik.solve_batch(robot, np.repeat(T[None], 20_000, 0)), "IK results")
+    assert ik.solve_all(robot, T, starts=64).success  # the defaults still work
+
+
+@pytest.mark.parametrize(
+    "call, message",
+    [
+        (lambda r, T: ik.solve_all(r, T, starts=2.5), "starts must be an integer"),
+        (lambda r, T: ik.solve_all(r, T, method="bogus"), "unknown method 'bogus' \\(valid: "),
+        (lambda r, T: ik.solve_all(r, T, cluster_tol=float("nan")), "cluster_tol"),
+        (lambda r, T: ik.solve(r, T, solver=["fast"]), "unknown solver"),
+        (lambda r, T: ik.solve(r, T, max_iter=True), "max_iter must be a non-negative integer"),
+        (lambda r, T: ik.solve(r, T, tol_position=True), "tol_position must be a positive"),
+        (lambda r, T: ik.solve(r, T, position_only="yes"), "position_only must be True or"),
+        (lambda r, T: ik.solve(r, T + 0j), "real"),
+        (lambda r, T: ik.solve_batch(r, T[None] + 0j), "Ts must be real"),
+        (lambda r, T: ik.solve_batch(r, T[None], retries=-1), "retries must be at least 0"),
+        (lambda r, T: ik.solve_path(r, T[None], max_step=0.0), "max_step must be > 0"),
+        (lambda r, T: solve_constrained(r, T, position_sphere=([0, 0, 0], "big")), "radius"),
+        (lambda r, T: solve_constrained(r, T, time_budget=-1.0), "time_budget"),
+    ],
+)
+def test_bad_arguments_are_invalid_input(call, message):
+    robot = manip.load("puma560")
+    T = fk(robot, robot.configuration("qn"))
+    with pytest.raises(InvalidInput, match=message) as info:
+        call(robot, T)
+    assert not isinstance(info.value, ResourceLimitExceeded)
+
+
+def test_wide_joint_limits_wrap_in_constant_time():
+    from manip.ik.analytic import _wrap_into_limits
+
+    start = time.perf_counter()
+    q, inside = _wrap_into_limits(np.array([7.0]), [True], np.array([-1e15]), np.array([1e15]))
+    assert time.perf_counter() - start < 0.1
+    assert inside and q[0] == pytest.approx(7.0 - 2 * math.pi)

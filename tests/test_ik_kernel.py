@@ -636,3 +636,27 @@ def test_point_statements_emit_the_pose_and_jacobian_of_a_trace(robots):
     assert any("q[0]" in line for line in lines) and any("sin(" in line for line in lines)
     with pytest.raises(ValueError, match="writes 2 arrays"):
         bf.c_point_statements(trace, "q", ("T",))
+
+
+# ---------------------------------------------------------------------- resource limits
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_batches_over_the_limits_are_refused_before_iterating(robots, backend):
+    from manip.errors import ResourceLimitExceeded
+    from manip.safety import resource_limits
+
+    robot = get(robots, "puma560")
+    model, fid = robot.model, robot.frame_id()
+    rng = np.random.default_rng(3)
+    q = random_q(model, 2, rng)
+    targets = fk(model, fid, q)
+    with pytest.raises(ResourceLimitExceeded, match="IK iterations \\(a batch IK of 2 rows"):
+        solve(robot, targets, q, max_iter=10**9, backend=backend)
+    with resource_limits(memory="256"):
+        with pytest.raises(ResourceLimitExceeded, match="a batch IK of 2 rows would need"):
+            solve(robot, targets, q, backend=backend)
+    assert solve(robot, targets, q, backend=backend).converged.all()
+    assert K.row_bytes(6, True) < K.row_bytes(6, False)
+    with pytest.raises(InvalidInput, match="targets must be an array of numbers"):
+        solve(robot, targets + 1j, q, backend=backend)
+    with pytest.raises(InvalidInput, match="unknown batch IK backend"):
+        solve(robot, targets, q, backend=["auto"])

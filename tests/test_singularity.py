@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+import time
 
 import numpy as np
 import pytest
@@ -11,8 +12,9 @@ from scipy.optimize import brentq
 
 import manip
 from manip import catalog
-from manip.errors import InvalidInput
+from manip.errors import InvalidInput, ResourceLimitExceeded
 from manip.jacobians import jacobian
+from manip.safety import resource_limits
 from manip.singularity import (
     analyse,
     batch_measures,
@@ -269,3 +271,83 @@ def test_bad_input(puma):
         singularity_map(puma, (0, 1), resolution=2)
     with pytest.raises(InvalidInput, match="no spherical wrist"):
         wrist_centre(manip.load("panda"), np.zeros(7))
+
+
+# ---------------------------------------------------------------------- resource limits
+def refused(call, match):
+    """``call()`` raises ResourceLimitExceeded within a second, the estimate in the message."""
+    start = time.perf_counter()
+    with pytest.raises(ResourceLimitExceeded, match=match) as info:
+        call()
+    assert time.perf_counter() - start < 1.0
+    assert "over the limit of" in str(info.value) and not info.value.estimate <= info.value.limit
+    return info.value
+
+
+def test_huge_maps_and_distributions_are_refused_at_once(puma):
+    refused(lambda: singularity_map(puma, (1, 2), resolution=100_000),
+            "10,000,000,000 grid points \\(a 100,000×100,000 singularity map\\)")
+    refused(lambda: singularity_map(puma, (1, 2), resolution=(3, 10**12)), "grid points")
+    with resource_limits(samples=1e11):
+        exc = refused(lambda: singularity_map(puma, (1, 2), resolution=100_000),
+                      "100,000×100,000 singularity map would need ≈ .* TiB of memory")
+        assert exc.option == "memory"
+    refused(lambda: distribution(puma, samples=10**12), "configurations of the singularity")
+    refused(lambda: nearest_singularity(puma, np.zeros(6), restarts=10**9),
+            "Jacobian evaluations")
+    with resource_limits(memory="1M"):
+        refused(lambda: singularity_map(puma, (1, 2), resolution=200), "of memory")
+        refused(lambda: batch_measures(puma, np.zeros((20_000, 6))), "measures at 20,000")
+
+
+def test_normal_maps_work_and_their_json_is_checked(puma):
+    smap = singularity_map(puma, (1, 2), resolution=(31, 21))
+    assert smap.values["sigma_min"].shape == (21, 31)
+    tiny = singularity_map(puma, (1, 2), resolution=(31, 21), bisection_tol=5e-324)
+    assert len(tiny.curves) == len(smap.curves)  # bisected 80 times at most
+    with resource_limits(memory="16K"):
+        refused(smap.to_dict, "the JSON of the 5 maps of 31×21 points")
+        assert "values" not in smap.to_dict(include_values=False)
+
+
+@pytest.mark.parametrize(
+    "kwargs, message",
+    [
+        ({"resolution": 2.5}, "resolution must be at least 3 per axis"),
+        ({"resolution": True}, "resolution must be at least 3 per axis"),
+        ({"resolution": "fine"}, "resolution must be at least 3 per axis"),
+        ({"resolution": (10, 10, 10)}, "one integer or two"),
+        ({"resolution": float("nan")}, "resolution must be at least 3 per axis"),
+        ({"bisection_tol": 0.0}, "bisection_tol must be > 0"),
+        ({"tol": float("nan")}, "tol must be finite"),
+        ({"task": "bogus"}, "unknown task space 'bogus' \\(valid: full, "),
+        ({"task": ["full"]}, "unknown task space"),
+        ({"ranges": ((0.0, 1.0, 2.0), None)}, "range of joint 2 must be finite"),
+        ({"ranges": ((0.0, 1j), None)}, "range of joint 2 must be real numbers"),
+        ({"ranges": "ab"}, "ranges .* must be a pair"),
+        ({"q_fixed": np.zeros(6) + 1j}, "complex|real"),
+    ],
+)
+def test_bad_map_arguments_are_invalid_input(puma, kwargs, message):
+    with pytest.raises(InvalidInput, match=message) as info:
+        singularity_map(puma, (1, 2), **kwargs)
+    assert not isinstance(info.value, ResourceLimitExceeded)
+
+
+def test_bad_arguments_elsewhere_are_invalid_input(puma):
+    with pytest.raises(InvalidInput, match="joints must be two joint indices"):
+        singularity_map(puma, (1.5, 2))
+    with pytest.raises(InvalidInput, match="samples must be an integer"):
+        distribution(puma, samples=2.5)
+    with pytest.raises(InvalidInput, match="seed must be at least 0"):
+        distribution(puma, samples=10, seed=-1)
+    with pytest.raises(InvalidInput, match="restarts must be an integer"):
+        nearest_singularity(puma, np.zeros(6), restarts="many")
+    with pytest.raises(InvalidInput, match="Q \\(configurations\\) must be real"):
+        batch_measures(puma, np.zeros((3, 6)) + 1j)
+    with pytest.raises(InvalidInput, match="Q must have shape"):
+        batch_measures(puma, np.zeros((3, 4)))
+    with pytest.raises(InvalidInput, match="J must have shape"):
+        measures_of(np.zeros(3))
+    with pytest.raises(InvalidInput, match="tol must be > 0"):
+        ellipsoids(puma, np.zeros(6), tol=-1.0)

@@ -6,13 +6,16 @@ from __future__ import annotations
 
 import functools
 import json
+import time
+import tracemalloc
 
 import numpy as np
 import pytest
 from scipy.interpolate import PPoly
 
 import manip
-from manip.errors import InvalidInput
+from manip.errors import InvalidInput, ResourceLimitExceeded
+from manip.safety import resource_limits
 from manip.trajectory.base import (
     DERIVATIVES,
     LimitCheck,
@@ -327,3 +330,79 @@ def test_check_limits_and_scale_to_fit():
     assert any(line.startswith("position limit exceeded") for line in pos.violations())
     with pytest.raises(InvalidInput, match="limits are for 3 joints, trajectory has 2"):
         traj.check_limits(Limits.unlimited(3))
+
+
+# ---------------------------------------------------------------------- resource limits
+def refused(call, match):
+    """``call()`` raises ResourceLimitExceeded within a second, the estimate in the message."""
+    start = time.perf_counter()
+    with pytest.raises(ResourceLimitExceeded, match=match) as info:
+        call()
+    assert time.perf_counter() - start < 1.0
+    assert "over the limit of" in str(info.value) and not info.value.estimate <= info.value.limit
+    return info.value
+
+
+def _quintic(duration: float) -> PiecewisePolynomial:
+    from manip.trajectory import quintic
+
+    return quintic(np.zeros(3), np.ones(3), duration)
+
+
+def test_dense_or_long_sampling_is_refused_before_allocating():
+    traj = _quintic(2.0)
+    refused(lambda: traj.sample(dt=1e-12), "2,000,000,000,001 trajectory samples for a 2 s")
+    refused(lambda: traj.sample(dt=5e-324), "trajectory samples")  # 2 / 5e-324 overflows
+    refused(lambda: traj.times(n=10**12), "trajectory samples")
+    refused(lambda: traj.check_limits(Limits.unlimited(3), samples=10**12), "trajectory samples")
+    refused(lambda: _quintic(1e12).sample(dt=0.01), "for a 1e\\+12 s trajectory")
+    with resource_limits(memory="1M"):
+        exc = refused(lambda: traj.sample(n=100_000), "sampled at 100,000 times would need")
+        assert exc.option == "memory"
+        refused(lambda: traj.evaluate(np.zeros(100_000)), "evaluated at 100,000 times")
+    assert len(traj.sample(dt=0.01)) == 201  # a normal request still works
+
+
+@pytest.mark.parametrize("kind", ["polynomial", "time-parameterised"])
+def test_sample_bytes_bounds_the_traced_peak(kind):
+    traj = _quintic(2.0)
+    if kind != "polynomial":
+        traj = TimeParameterized(traj, _timing(2.0))
+    n = 100_000
+    tracemalloc.start()
+    try:
+        traj.sample(n=n)
+        _, peak = tracemalloc.get_traced_memory()
+    finally:
+        tracemalloc.stop()
+    assert peak <= traj.sample_bytes(n) <= 4 * peak, (peak, traj.sample_bytes(n))
+
+
+def _timing(s_end: float) -> PiecewisePolynomial:
+    """A rest-to-rest quintic s(t) from 0 to ``s_end`` over 3 s."""
+    from manip.trajectory import quintic
+
+    return quintic([0.0], [s_end], 3.0)
+
+
+@pytest.mark.parametrize(
+    "call, message",
+    [
+        (lambda t: t.sample(np.zeros(3) + 1j), "t must be real"),
+        (lambda t: t.sample(dt="fast"), "dt must be a positive number"),
+        (lambda t: t.sample(n=2.5), "n must be an integer ≥ 2"),
+        (lambda t: t.sample(n=float("nan")), "n must be an integer ≥ 2"),
+        (lambda t: t.evaluate([0.0], order=True), "derivative order"),
+        (lambda t: t.check_limits(Limits.unlimited(3), samples="many"), "samples must be"),
+        (lambda t: t.check_limits("limits"), "limits must be a Limits"),
+        (lambda t: t.time_scaled(1j), "time-scale factor must be a number"),
+        (lambda t: Limits.unlimited(3).from_robot(manip.load("puma560"), velocity=[1.0, 2.0]),
+         "velocity limits must be one value or 6"),
+        (lambda t: Limits(*([np.zeros(3) + 1j] * 6)), "lower limits must be real"),
+        (lambda t: PiecewisePolynomial([0.0, 1.0], np.ones((2, 1, 1)) + 1j), "coefficients"),
+    ],
+)
+def test_bad_arguments_are_invalid_input(call, message):
+    with pytest.raises(InvalidInput, match=message) as info:
+        call(_quintic(2.0))
+    assert not isinstance(info.value, ResourceLimitExceeded)

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import math
+import time
 
 import numpy as np
 import pinocchio as pin
@@ -17,9 +18,10 @@ import pytest
 import manip
 from manip import ik
 from manip.dh import DHLink, DHTable, tool_from_xyz_rpy
-from manip.errors import InvalidInput
+from manip.errors import InvalidInput, ResourceLimitExceeded
 from manip.kinematics import fk, fk_batch
 from manip.robot import from_dh
+from manip.safety import resource_limits
 from manip.spatial import rpy_to_matrix, transform
 from manip.trajectory.base import Limits
 from manip.trajectory.cartesian import (
@@ -479,3 +481,74 @@ def test_q_near_picks_the_start_branch_and_excludes_q0():
     np.testing.assert_allclose(result.q[0], q_a, atol=1e-9)
     with pytest.raises(InvalidInput, match="not both"):
         line_trajectory(robot, T_start, T_goal, q0=q_a, q_near=q_a)
+
+
+# ---------------------------------------------------------------------- resource limits
+def refused(call, match):
+    """``call()`` raises ResourceLimitExceeded within a second, the estimate in the message."""
+    start = time.perf_counter()
+    with pytest.raises(ResourceLimitExceeded, match=match) as info:
+        call()
+    assert time.perf_counter() - start < 1.0
+    assert "over the limit of" in str(info.value) and not info.value.estimate <= info.value.limit
+    return info.value
+
+
+def _line_goal(puma):
+    q0 = np.radians([10.0, -40.0, -50.0, 20.0, 45.0, 10.0])
+    T1 = fk(puma, q0)
+    T1[:3, 3] += [0.05, -0.03, 0.02]
+    return q0, T1
+
+
+def test_absurd_knot_counts_are_refused_before_the_ik(puma):
+    q0, T1 = _line_goal(puma)
+    refused(lambda: line_trajectory(puma, q0, T1, step=1e-12), "path knots \\(step 1e-12 m\\)")
+    refused(lambda: line_trajectory(puma, q0, T1, step=5e-324), "path knots")
+    refused(lambda: line_trajectory(puma, q0, T1, knots=10**12), "1,000,000,000,001 path knots")
+    with resource_limits(memory="1M"):
+        refused(lambda: line_trajectory(puma, q0, T1, knots=10_000), "Cartesian path knots")
+    res = line_trajectory(puma, q0, T1)  # the defaults still work
+    assert res.success
+    data = res.to_dict()
+    assert "ik_time_s" not in data and "elapsed_s" not in data and "timings" not in data
+    assert res.to_dict(timings=True)["timings"] == res.timings()
+    assert line_trajectory(puma, q0, T1).to_dict() == data  # identical runs, identical dicts
+
+
+@pytest.mark.parametrize(
+    "kwargs, message",
+    [
+        ({"knots": 2.5}, "knots must be an integer"),
+        ({"knots": True}, "knots must be an integer"),
+        ({"max_refine": -1}, "max_refine must be at least 0"),
+        ({"seed": "x"}, "seed must be an integer"),
+        ({"profile": "bogus"}, "unknown timing profile 'bogus' \\(valid: trapezoidal, quintic\\)"),
+        ({"speed": 1e-9}, "a speed of 1e-09 .* too short to resolve"),
+        ({"speed": 1j}, "speed must be a number"),
+    ],
+)
+def test_bad_cartesian_arguments_are_invalid_input(puma, kwargs, message):
+    q0, T1 = _line_goal(puma)
+    with pytest.raises(InvalidInput, match=message) as info:
+        line_trajectory(puma, q0, T1, **kwargs)
+    assert not isinstance(info.value, ResourceLimitExceeded)
+
+
+def test_bad_path_arguments_are_invalid_input():
+    with pytest.raises(InvalidInput, match="T_start must be real"):
+        LinePath(np.eye(4) + 0j, P(0.1, 0.0))
+    with pytest.raises(InvalidInput, match="unknown orientation mode"):
+        ArcPath(P(1, 0), [0, 0, 0], [0, 0, 1], 1.0, orientation=["hold"])
+    with pytest.raises(InvalidInput, match="angle \\[rad\\] must be a number"):
+        ArcPath(P(1, 0), [0, 0, 0], [0, 0, 1], "half")
+    with pytest.raises(InvalidInput, match="blend_radius must be one value or 1"):
+        ViaPosePath([P(0, 0), P(1, 0), P(1, 1)], [0.1, 0.2])
+    with pytest.raises(InvalidInput, match="poses must have shape"):
+        ViaPosePath(np.zeros((3, 4)), 0.1)
+    with pytest.raises(InvalidInput, match="path parameter s must be real"):
+        LinePath(P(0, 0), P(1, 0)).pose([0.5 + 1j])
+    with pytest.raises(InvalidInput, match="points must have shape"):
+        LinePath(P(0, 0), P(1, 0)).distance(np.zeros((2, 2)))
+    with pytest.raises(InvalidInput, match="w must have shape"):
+        exp3_batch(np.zeros((2, 2)))

@@ -5,6 +5,7 @@ waypoints, the dispatcher and its errors."""
 from __future__ import annotations
 
 import math
+import time
 
 import numpy as np
 import pytest
@@ -12,7 +13,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.interpolate import CubicSpline
 
-from manip.errors import InvalidInput
+from manip.errors import InvalidInput, ResourceLimitExceeded
 from manip.trajectory.base import Limits, PiecewisePolynomial
 from manip.trajectory.blends import blend_time, lspb, lspb_min_time, lspb_via
 from manip.trajectory.generators import GENERATOR_METHODS, joint_trajectory
@@ -774,3 +775,48 @@ def test_input_validation():
         quintic_via(WAYPOINTS, TIMES, accelerations=np.zeros((2, 3)))
     with pytest.raises(InvalidInput, match="velocities must be 'heuristic'"):
         quintic_via(WAYPOINTS, TIMES, velocities="continuous")
+
+
+# ---------------------------------------------------------------------- resource limits
+def refused(call, match):
+    """``call()`` raises ResourceLimitExceeded within a second, the estimate in the message."""
+    start = time.perf_counter()
+    with pytest.raises(ResourceLimitExceeded, match=match) as info:
+        call()
+    assert time.perf_counter() - start < 1.0
+    assert "over the limit of" in str(info.value) and not info.value.estimate <= info.value.limit
+    return info.value
+
+
+@pytest.mark.parametrize("method", GENERATOR_METHODS)
+def test_absurdly_slow_limits_are_refused_in_one_line(method):
+    w = np.array([[0.0, 0.0], [1.0, -0.5]])
+    with pytest.raises(InvalidInput, match="make the motion last .* more than 1e\\+15 s"):
+        joint_trajectory(method, w, vmax=1e-300, amax=1.0)
+    slow = joint_trajectory(method, w, vmax=1e-9, amax=1.0)  # long, but still a trajectory
+    with pytest.raises(ResourceLimitExceeded, match="trajectory samples"):
+        slow.sample(dt=0.01)
+
+
+@pytest.mark.parametrize(
+    "kwargs, message",
+    [
+        ({"method": ["cubic"]}, "unknown trajectory method"),
+        ({"method": "bspline", "degree": 3.0}, "degree must be 3 or 5"),
+        ({"method": "spline", "boundary": ["clamped"]}, "boundary must be one of"),
+        ({"method": "lspb", "amax": 1.0, "blends": None}, "blends must be one of"),
+        ({"method": "cubic", "velocities": "bogus"}, "velocities must be"),
+        ({"method": "quintic", "accelerations": np.zeros((2, 2)) + 1j}, "real"),
+        ({"method": "cubic", "times": [0.0, 1j]}, "times must be numbers"),
+        ({"method": "cubic", "vmax": [1.0, 1j]}, "vmax must be positive numbers"),
+    ],
+)
+def test_bad_generator_options_are_invalid_input(kwargs, message):
+    kwargs = {"duration": 2.0, **kwargs}
+    if "times" in kwargs or "vmax" in kwargs:
+        kwargs.pop("duration")
+    method = kwargs.pop("method")
+    with pytest.raises(InvalidInput, match=message):
+        joint_trajectory(method, np.array([[0.0, 0.0], [1.0, -0.5]]), **kwargs)
+    with pytest.raises(InvalidInput, match="waypoints must be numbers"):
+        joint_trajectory("cubic", np.array([[0.0, 0.0], [1.0, -0.5]]) + 1j, duration=1.0)

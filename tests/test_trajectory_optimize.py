@@ -3,13 +3,15 @@
 from __future__ import annotations
 
 import json
+import time
 
 import numpy as np
 import pinocchio as pin
 import pytest
 
 import manip
-from manip.errors import InvalidInput, JointLimitError
+from manip.errors import InvalidInput, JointLimitError, ResourceLimitExceeded
+from manip.safety import resource_limits
 from manip.trajectory import optimize
 from manip.trajectory.base import Limits, PiecewisePolynomial
 from manip.trajectory.optimize import SplineOptimization, optimize_spline
@@ -260,3 +262,60 @@ def test_bad_input(waypoints, panda_limits, panda) -> None:
         optimize_spline(7, bad, panda_limits)
     with pytest.raises(InvalidInput, match="needs a finite"):
         optimize_spline(7, W, Limits.unlimited(7))
+
+
+# ---------------------------------------------------------------------- resource limits
+def refused(call, match):
+    """``call()`` raises ResourceLimitExceeded within a second, the estimate in the message."""
+    start = time.perf_counter()
+    with pytest.raises(ResourceLimitExceeded, match=match) as info:
+        call()
+    assert time.perf_counter() - start < 1.0
+    assert "over the limit of" in str(info.value) and not info.value.estimate <= info.value.limit
+    return info.value
+
+
+def test_huge_nlps_are_refused_before_they_are_built(waypoints, panda_limits, panda):
+    refused(lambda: optimize_spline(7, waypoints, panda_limits, segments=10**6),
+            "constraint evaluations")
+    with resource_limits(samples=1e15):
+        exc = refused(lambda: optimize_spline(7, waypoints, panda_limits, segments=10**6),
+                      "spline NLP of 9,000,005 control points × 7 joints would need")
+        assert exc.option == "memory"
+    torque = Limits.from_robot(panda, acceleration=10.0)
+    refused(lambda: optimize_spline(panda, waypoints[:3], torque, collocation=10**7),
+            "torque points")
+    assert optimize.nlp_bytes(41, 7, 0) < optimize.CACHE_BYTES  # the defaults are cached
+
+
+def test_timings_are_left_out_unless_asked(fastest):
+    data = fastest.to_dict()
+    assert not {"compute_time", "build_time", "solve_time", "cold"} & set(data)
+    assert fastest.to_dict(timings=True)["timings"] == fastest.timings()
+
+
+@pytest.mark.parametrize(
+    "kwargs, message",
+    [
+        ({"objective": "bogus"}, "unknown objective 'bogus' \\(valid: time, jerk, effort\\)"),
+        ({"objective": ["time"]}, "unknown objective"),
+        ({"degree": 3.5}, "degree must be 3, 4 or 5"),
+        ({"degree": "5"}, "degree must be 3, 4 or 5"),
+        ({"segments": 2.5}, "segments must be an integer ≥ 1"),
+        ({"check_samples": 1}, "check_samples must be an integer ≥ 2"),
+        ({"solver_options": "fast"}, "solver_options must be a dict"),
+        ({"times": np.linspace(0, 1, 10) + 1j}, "times must be a mode name or 10 numbers"),
+        ({"objective": "jerk", "time_weight": "a"}, "needs time_weight > 0"),
+        ({"objective": "jerk", "duration": 1j}, "duration must be a number"),
+        ({"objective": "jerk", "duration": 1e-300}, "duration must lie in \\[1e-09, 1e\\+15\\] s"),
+    ],
+)
+def test_bad_arguments_are_invalid_input(waypoints, panda_limits, kwargs, message):
+    with pytest.raises(InvalidInput, match=message) as info:
+        optimize_spline(7, waypoints, panda_limits, **kwargs)
+    assert not isinstance(info.value, ResourceLimitExceeded)
+
+
+def test_complex_waypoints_are_invalid_input(waypoints, panda_limits):
+    with pytest.raises(InvalidInput, match="waypoints must be an \\(M, dof\\) array of real"):
+        optimize_spline(7, waypoints + 1j, panda_limits)

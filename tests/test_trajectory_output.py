@@ -5,6 +5,7 @@ from __future__ import annotations
 import csv
 import io
 import json
+import time
 
 import numpy as np
 import pinocchio as pin
@@ -13,7 +14,8 @@ import pytest
 import manip
 from manip import trajectory as tr
 from manip.cli import main
-from manip.errors import InvalidInput
+from manip.errors import InvalidInput, ResourceLimitExceeded
+from manip.safety import resource_limits
 
 
 @pytest.fixture(scope="module")
@@ -265,3 +267,118 @@ def test_traj_line_out_of_reach_exits_1_with_the_problem(capsys, tmp_path):
     assert "unreachable" in err and "Traceback" not in err
     data = json.loads(out.read_text())
     assert data["cartesian"]["success"] is False and data["cartesian"]["complete"] is False
+
+
+# ---------------------------------------------------------------------- resource limits
+def refused(call, match):
+    """``call()`` raises ResourceLimitExceeded within a second, the estimate in the message."""
+    start = time.perf_counter()
+    with pytest.raises(ResourceLimitExceeded, match=match) as info:
+        call()
+    assert time.perf_counter() - start < 1.0
+    assert "over the limit of" in str(info.value) and not info.value.estimate <= info.value.limit
+    return info.value
+
+
+def test_long_or_dense_records_are_refused_before_sampling(puma):
+    long = tr.quintic(np.zeros(6), puma.configuration("ready"), 1e12)
+    refused(lambda: tr.trajectory_record(puma, long), "100,000,000,000,001 trajectory samples")
+    short = tr.quintic(np.zeros(6), puma.configuration("ready"), 2.0)
+    refused(lambda: tr.trajectory_record(puma, short, dt=1e-12), "trajectory samples")
+    refused(lambda: tr.trajectory_record(puma, short, n=10**12), "trajectory samples")
+    with resource_limits(memory="8M"):
+        refused(lambda: tr.trajectory_record(puma, short, n=100_000), "of memory")
+    record = tr.trajectory_record(puma, short, n=2001)  # a normal record still works
+    with resource_limits(memory="1M"):
+        refused(record.json_text, "the JSON of a trajectory record of 2,001 samples")
+        refused(record.csv_text, "the CSV of a trajectory record")
+    with pytest.raises(InvalidInput, match="trajectory must be a Trajectory"):
+        tr.trajectory_record(puma, "cubic")
+
+
+@pytest.mark.parametrize(
+    "argv, needle",
+    [
+        (["--duration", "1e12"], "trajectory samples for a 1e+12 s trajectory asked for"),
+        (["--vmax", "1e-9"], "over the limit of"),
+        (["--vmax", "1e-300"], "more than 1e+15 s"),
+        (["--method", "lspb", "--amax", "1e-300"], "more than 1e+15 s"),
+    ],
+)
+def test_cli_refuses_long_trajectories_in_one_line(capsys, tmp_path, argv, needle):
+    out = tmp_path / "t.json"
+    start = time.perf_counter()
+    code, _, err = run(capsys, "traj", "puma560", "--from", "zero", "--to", "ready", *argv,
+                       "-o", out)
+    assert time.perf_counter() - start < 5.0
+    assert code == 2 and len(err.strip().splitlines()) == 1, err
+    assert needle in err and "Traceback" not in err
+    assert not out.exists()
+
+
+def _line(puma):
+    from manip.kinematics import fk
+
+    q0 = np.radians([10.0, -40.0, -50.0, 20.0, 45.0, 10.0])
+    T1 = fk(puma, q0)
+    T1[:3, 3] += [0.03, -0.02, 0.01]
+    return q0, T1
+
+
+def test_records_carry_no_timings_unless_asked(puma):
+    q0, T1 = _line(puma)
+
+    def record(timings):
+        line = tr.line_trajectory(puma, q0, T1, step=0.005)
+        extra = {"cartesian": line.to_dict(timings=timings)}
+        return tr.trajectory_record(puma, line.trajectory, n=101, extra=extra, timings=timings)
+
+    first, again = record(False), record(False)
+    assert first.json_text() == again.json_text()  # identical inputs, identical bytes
+    data = first.to_dict()
+    assert "timings" not in data and "ik_time_s" not in data["cartesian"]
+    timed = record(True).to_dict()
+    assert set(timed["timings"]) == {"cartesian", "record_s"}
+    assert set(timed["timings"]["cartesian"]) == {"ik_time_s", "elapsed_s"}
+    assert "timings" not in timed["cartesian"]  # moved into the one "timings" field
+    json.dumps(timed, allow_nan=False)
+
+
+def test_optimisation_and_timing_results_carry_no_timings_unless_asked(puma):
+    limits = tr.Limits.from_robot(puma, velocity=1.0, acceleration=2.0)
+    waypoints = np.array([np.zeros(6), puma.configuration("ready")])
+    opt = tr.optimize_spline(puma, waypoints, limits)
+    assert not {"compute_time", "build_time", "solve_time", "cold"} & set(opt.to_dict())
+    assert set(opt.to_dict(timings=True)["timings"]) == {
+        "compute_time", "build_time", "solve_time", "cold"
+    }
+    topp = tr.time_optimal_through(waypoints, limits)
+    assert "compute_time" not in topp.to_dict()
+    assert topp.to_dict(timings=True)["timings"]["compute_time"] == topp.compute_time
+
+
+def test_cli_traj_gives_the_same_bytes_twice(capsys, tmp_path):
+    q0, T1 = _line(manip.load("puma560"))
+    from manip.kinematics import fk
+    from manip.spatial import matrix_to_rpy
+
+    start = [*fk(manip.load("puma560"), q0)[:3, 3], *matrix_to_rpy(T1[:3, :3])]
+    goal = [*T1[:3, 3], *matrix_to_rpy(T1[:3, :3])]
+    runs = {
+        "joint": ["--from", "zero", "--to", "ready", "--duration", "2"],
+        "optimal": ["--from", "zero", "--to", "ready", "--method", "optimal", "--vmax", "1",
+                    "--amax", "2"],
+        "line": ["--line", "--from-pose", *start, "--to-pose", *goal, "--q0", *q0],
+    }
+    for name, argv in runs.items():
+        texts = []
+        for k in range(2):
+            out = tmp_path / f"{name}{k}.json"
+            code, _, err = run(capsys, "traj", "puma560", *argv, "-o", out)
+            assert code in (0, 1), err
+            texts.append(out.read_bytes())
+        assert texts[0] == texts[1], name
+        data = json.loads(texts[0])
+        assert "timings" not in data
+        for key in ("cartesian", "optimization"):
+            assert not {"ik_time_s", "elapsed_s", "compute_time"} & set(data.get(key, {}))

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+import time
 
 import numpy as np
 import pinocchio as pin
@@ -11,7 +12,8 @@ import pytest
 
 import manip
 from manip.dynamics import Payload
-from manip.errors import InvalidInput
+from manip.errors import InvalidInput, ResourceLimitExceeded
+from manip.safety import resource_limits
 from manip.trajectory import timing as timing_module
 from manip.trajectory.base import Limits, PiecewisePolynomial, TimeParameterized
 from manip.trajectory.timing import (
@@ -348,3 +350,60 @@ def test_dense_default_meets_the_limits_between_grid_points() -> None:
 
     best = lspb(q0, q1, vmax=v, amax=a).duration
     assert best <= safe.duration <= 1.06 * best
+
+
+# ---------------------------------------------------------------------- resource limits
+def refused(call, match):
+    """``call()`` raises ResourceLimitExceeded within a second, the estimate in the message."""
+    start = time.perf_counter()
+    with pytest.raises(ResourceLimitExceeded, match=match) as info:
+        call()
+    assert time.perf_counter() - start < 1.0
+    assert "over the limit of" in str(info.value) and not info.value.estimate <= info.value.limit
+    return info.value
+
+
+def _path_and_limits():
+    path = chord_length_path(np.array([[0.0, 0.0, 0.0], [0.5, -0.3, 0.2], [1.0, 0.2, -0.4]]))
+    return path, Limits.unlimited(3).__class__(
+        *[np.full(3, -np.inf), np.full(3, np.inf), np.ones(3), 2 * np.ones(3),
+          np.full(3, np.inf), np.full(3, np.inf)]
+    )
+
+
+def test_huge_grids_are_refused_before_they_are_made():
+    path, limits = _path_and_limits()
+    refused(lambda: time_optimal(path, limits, grid=10**9), "grid intervals")
+    refused(lambda: time_optimal(path, limits, grid=10**14), "100,000,000,000,00. grid intervals of a time-optimal")
+    with resource_limits(memory="1M"):
+        exc = refused(lambda: time_optimal(path, limits, grid=10_000), "would need .* of memory")
+        assert exc.option == "memory"
+    assert timing_module.grid_bytes(1, 6, 12) < 16 * 1024  # ≈ 10 KB measured per interval
+    result = time_optimal(path, limits)  # the default grid still works
+    assert "compute_time" not in result.to_dict()
+    assert result.to_dict(timings=True)["timings"] == result.timings()
+
+
+@pytest.mark.parametrize(
+    "kwargs, message",
+    [
+        ({"scheme": "bogus"}, "unknown scheme 'bogus' \\(valid: interpolation, collocation\\)"),
+        ({"backend": ["numpy"]}, "unknown backend"),
+        ({"start_speed": "fast"}, "start_speed must be a number"),
+        ({"end_speed": -1.0}, "end_speed must be ≥ 0"),
+        ({"dense": "yes"}, "dense must be True or False"),
+        ({"grid": np.linspace(0, 1, 5) + 1j}, "grid \\(s values\\) must be real"),
+    ],
+)
+def test_bad_timing_arguments_are_invalid_input(kwargs, message):
+    path, limits = _path_and_limits()
+    with pytest.raises(InvalidInput, match=message) as info:
+        time_optimal(path, limits, **kwargs)
+    assert not isinstance(info.value, ResourceLimitExceeded)
+
+
+def test_bad_path_arguments_are_invalid_input():
+    with pytest.raises(InvalidInput, match="bc_type 'bogus' is not an end condition"):
+        chord_length_path(np.array([[0.0], [1.0], [3.0]]), bc_type="bogus")
+    with pytest.raises(InvalidInput, match="waypoints must be an \\(M, dof\\) array of real"):
+        chord_length_path(np.array([[0.0], [1.0]]) + 1j)

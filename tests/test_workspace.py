@@ -14,6 +14,7 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
+import time
 import tracemalloc
 
 import numpy as np
@@ -24,18 +25,24 @@ from scipy.integrate import quad
 import manip
 from manip import catalog
 from manip.dh import DHLink, DHTable, tool_from_xyz_rpy
-from manip.errors import InvalidInput
+from manip.errors import InvalidInput, ResourceLimitExceeded
+from manip.safety import resource_limits
 from manip.singularity import batch_measures
 from manip.workspace import (
     WorkspaceOptions,
+    chunk_bytes,
     compute_workspace,
+    grid_cells,
     joint_limit_margin,
     joint_space,
     manipulability,
+    memory_estimate,
     orientation_bins,
+    reach_bound,
     sample_configurations,
     sphere_bins,
 )
+from manip.workspace.sampling import chunk_sizes
 
 L1, L2 = catalog.PLANAR2R_L1, catalog.PLANAR2R_L2
 QUIET = {"progress": False}
@@ -507,7 +514,7 @@ def test_bad_input_elsewhere(two_link):
         next(sample_configurations(two_link, -1))
     with pytest.raises(manip.FrameNotFound):
         compute_workspace(two_link, samples=10, frame="nowhere")
-    with pytest.raises(InvalidInput, match="MiB limit"):
+    with pytest.raises(ResourceLimitExceeded, match="GiB of memory, over the limit of 4 GiB"):
         compute_workspace("erd:panda", samples=10, resolution=0.001)
     with pytest.raises(InvalidInput, match="needs manipulability=True"):
         WorkspaceOptions(min_manipulability=0.1, manipulability=False)
@@ -538,3 +545,100 @@ def test_figures(puma, two_link, tmp_path):
         fig.savefig(tmp_path / f"{k}.png", dpi=40)
         plt.close(fig)
     assert len(list(tmp_path.glob("*.png"))) == len(figures)
+
+
+# ---------------------------------------------------------------------- resource limits
+def refused(call, match, limit="limit of"):
+    """``call()`` raises ResourceLimitExceeded within a second, the estimate in the message."""
+    start = time.perf_counter()
+    with pytest.raises(ResourceLimitExceeded, match=match) as info:
+        call()
+    assert time.perf_counter() - start < 1.0
+    assert limit in str(info.value) and not info.value.estimate <= info.value.limit
+    assert len(str(info.value).splitlines()) == 1
+    return info.value
+
+
+def test_absurd_sample_counts_are_refused_at_once(two_link, puma):
+    exc = refused(lambda: compute_workspace(puma, samples=10**12, **QUIET),
+                  "1,000,000,000,000 workspace samples asked for")
+    assert exc.option == "samples" and exc.limit == 10**9
+    refused(lambda: compute_workspace(puma, samples=1e12, **QUIET), "workspace samples")
+    # the sampler refuses when called, not at the first next()
+    refused(lambda: sample_configurations(two_link, 10**12), "sampled configurations")
+    refused(lambda: sample_configurations(puma, 10**9, chunk=10**9), "chunk of 1,000,000,000")
+    sizes = chunk_sizes(10**12, 1)  # lazy: a billion one-row chunks cost no list
+    assert next(sizes) == 1 and next(sizes) == 1
+
+
+@pytest.mark.parametrize("resolution", [1e-9, 1e-300, 5e-324])
+def test_fine_resolutions_are_refused_by_their_memory(puma, two_link, resolution):
+    refused(lambda: compute_workspace(puma, samples=10, resolution=resolution, **QUIET),
+            "workspace grid of ≈ .* cells .* of memory")
+    refused(lambda: compute_workspace(two_link, samples=10, resolution=resolution, **QUIET),
+            "of memory")
+
+
+@pytest.mark.parametrize("resolution", [1e7, 1e300, float("inf"), 1j, True, None, [0.1]])
+def test_coarse_or_odd_resolutions_are_invalid_input(two_link, resolution):
+    with pytest.raises(InvalidInput, match="resolution must be") as info:
+        compute_workspace(two_link, samples=10, resolution=resolution, **QUIET)
+    assert not isinstance(info.value, ResourceLimitExceeded)
+
+
+def test_orientation_bins_are_sized_before_they_are_made(puma):
+    refused(lambda: compute_workspace(puma, samples=10, orientation_bins=10**12, **QUIET),
+            "1,000,000,000,000 orientation bins")
+    refused(lambda: orientation_bins(10**30), "partition of the sphere")
+    start = time.perf_counter()
+    bins = orientation_bins(10**12, "so3")  # the roll count no longer tries every divisor
+    assert time.perf_counter() - start < 1.0 and bins.n == 10**12
+    with pytest.raises(InvalidInput, match="orientation_bins"):
+        orientation_bins(2.5)
+    with pytest.raises(InvalidInput, match="number of sphere bins"):
+        sphere_bins(True)
+
+
+def test_memory_estimate_bounds_the_traced_peak(puma):
+    resolution, samples = 0.05, 100_000
+    _, radius = reach_bound(puma, puma.frame_id())
+    cells = grid_cells(max(radius, resolution), resolution, 3)
+    need = memory_estimate(cells, 8 * cells, 0) + chunk_bytes(16384, puma.nv)
+    tracemalloc.start()
+    try:
+        compute_workspace(puma, samples=samples, resolution=resolution, keep_points=0, **QUIET)
+        _, peak = tracemalloc.get_traced_memory()
+    finally:
+        tracemalloc.stop()
+    assert peak <= need <= 4 * peak, (peak, need)
+
+
+def test_the_limits_in_force_apply(two_link):
+    with resource_limits(memory="64K"):
+        refused(lambda: compute_workspace(two_link, samples=1000, **QUIET), "of memory")
+    with resource_limits(samples=500):
+        refused(lambda: compute_workspace(two_link, samples=1000, **QUIET), "over the limit of 500")
+    with resource_limits(samples=2e9):
+        WorkspaceOptions(samples=1_500_000_000)  # options alone allocate nothing
+    w = compute_workspace(two_link, samples=1000, resolution=0.05, **QUIET)  # defaults work
+    assert w.samples == 1000
+    with resource_limits(memory="4K"):
+        refused(lambda: w.to_dict(arrays=True), "the JSON of .* occupied cells")
+        assert w.to_dict()["samples"] == 1000
+
+
+@pytest.mark.parametrize(
+    "overrides, message",
+    [
+        ({"orientation_mode": ["approach"]}, "unknown orientation_mode"),
+        ({"task": ["full"]}, "unknown task"),
+        ({"sampler": None}, "unknown sampler None"),
+        ({"samples": float("nan")}, "samples must be an integer"),
+        ({"chunk": 1 + 0j}, "chunk must be an integer"),
+        ({"min_manipulability": 1j}, "min_manipulability must be a non-negative number"),
+        ({"progress": "yes"}, "progress"),
+    ],
+)
+def test_odd_options_are_invalid_input(two_link, overrides, message):
+    with pytest.raises(InvalidInput, match=message):
+        compute_workspace(two_link, **overrides)

@@ -28,7 +28,9 @@ from numpy.typing import ArrayLike
 
 from ..errors import InvalidInput
 from ..robot import Robot
+from ..safety import quote, require_count, require_memory
 from ..spatial import FloatArray
+from ..validate import choice, integer, number, positive, real_array
 from .numeric import FastOptions, random_starts, solve_fast
 from .result import (
     TOL_ORIENTATION,
@@ -41,6 +43,10 @@ from .result import (
 )
 
 SOLVERS = ("fast", "casadi", "analytic")
+#: Methods of :func:`solve_all`.
+ALL_METHODS = ("multistart", "analytic")
+#: Bytes of one :class:`IKResult` with its configuration (≈ 400 measured) besides 8 per value.
+RESULT_BYTES = 512
 
 __all__ = [
     "IKResult",
@@ -78,7 +84,7 @@ def _fast_options(options: dict[str, Any]) -> FastOptions:
     unknown = set(options) - known
     if unknown:
         raise InvalidInput(
-            f"unknown IK option {sorted(unknown)[0]!r} (valid: {', '.join(sorted(known))})"
+            f"unknown IK option {quote(sorted(unknown)[0])} (valid: {', '.join(sorted(known))})"
         )
     return FastOptions(**options)
 
@@ -111,19 +117,22 @@ def solve(
 
     Raises:
         InvalidInput: malformed target, start or option; unknown solver.
+        ResourceLimitExceeded: ``max_restarts``/``max_iter`` over the limits in force
+            (:meth:`~manip.ik.numeric.FastOptions.check_budget`).
         FrameNotFound: unknown frame.
     """
     T = check_target(T)
-    if solver not in SOLVERS:
-        raise InvalidInput(f"unknown solver {solver!r} (valid: {', '.join(SOLVERS)})")
+    choice(solver, "solver", SOLVERS)
     fid, name, q0 = _prepare(robot, frame, q0)
     if solver == "casadi":
         from .constrained import solve_constrained
 
         return solve_constrained(robot, T, frame=name, q0=q0, **options)
+    fast = _fast_options(options)
+    fast.check_budget(robot)
     if solver == "analytic":
-        return _solve_analytic(robot, T, fid, name, q0, _fast_options(options))
-    return solve_fast(robot, T, fid, q0, _fast_options(options))
+        return _solve_analytic(robot, T, fid, name, q0, fast)
+    return solve_fast(robot, T, fid, q0, fast)
 
 
 def _solve_analytic(
@@ -134,7 +143,7 @@ def _solve_analytic(
     kind = analytic_kind(robot, frame)
     if kind is None:
         raise InvalidInput(
-            f"{robot.name} has no closed-form IK for frame {frame!r} "
+            f"{robot.name} has no closed-form IK for frame {quote(frame)} "
             f"({analytic_reason(robot, frame)}): use solver='fast'"
         )
     position_only = options.position_only or kind == "planar2r"
@@ -181,6 +190,23 @@ def _solve_analytic(
     )
 
 
+def starts_bytes(robot: Robot, frame_id: int, rows: float, fast: FastOptions) -> float:
+    """Bytes of ``rows`` IK starts solved in one kernel call: the starts, their targets and
+    the converged candidates (8 (16 + 2 nq) + 112 per row) plus the kernel's rows
+    (:func:`manip.ik.kernel.batch_bytes` on the backend that will run)."""
+    from .kernel import batch_bytes
+
+    kernel = batch_bytes(robot.model, frame_id, rows, cache=robot.cache, backend=fast.backend)
+    return float(rows) * (8 * (16 + 2 * robot.nq) + 112) + kernel
+
+
+def check_starts(robot: Robot, frame_id: int, rows: float, fast: FastOptions, what: str) -> None:
+    """Refuse ``rows`` IK starts whose iterations (``max_iter + 1`` each) exceed the sample
+    limit or whose arrays (:func:`starts_bytes`) exceed the memory limit."""
+    require_count(float(rows) * (fast.max_iter + 1), f"IK iterations ({what})")
+    require_memory(starts_bytes(robot, frame_id, rows, fast), what)
+
+
 def solve_all(
     robot: Robot,
     T: ArrayLike,
@@ -205,19 +231,29 @@ def solve_all(
     Returns:
         An :class:`IKResult` whose ``q`` is the nearest solution and ``solutions`` all of them;
         a failure (closest configuration) when none converged.
+
+    Raises:
+        InvalidInput: a bad target, start, option or method (the valid ones listed).
+        ResourceLimitExceeded: ``starts × (max_iter + 1)`` iterations over the sample limit,
+            or the starts' arrays (:func:`starts_bytes`) over the memory limit; checked before
+            any start is drawn.
     """
     T = check_target(T)
     fid, name, q0 = _prepare(robot, frame, q0)
-    if starts < 1 or cluster_tol <= 0 or max_solutions < 1:
-        raise InvalidInput("starts and max_solutions must be positive, cluster_tol > 0")
+    starts = integer(starts, "starts")
+    cluster_tol = positive(cluster_tol, "cluster_tol")
+    max_solutions = integer(max_solutions, "max_solutions")
+    choice(method, "method", ALL_METHODS)
     begin = time.perf_counter()
     fast = _fast_options(options)
+    if method == "multistart":
+        check_starts(robot, fid, starts, fast, f"{starts:,} IK starts")
     if method == "analytic":
         from .analytic import analytic_solutions
 
         candidates = analytic_solutions(robot, T, frame=name, within_limits=True)
         iterations = 0
-    elif method == "multistart":
+    else:
         from .numeric import kernel_solve
 
         rng = np.random.default_rng(fast.seed)
@@ -226,8 +262,6 @@ def solve_all(
         out = kernel_solve(robot, fid, targets, seeds, fast)
         iterations = int(np.sum(out.iterations))
         candidates = [wrap_into_limits(robot, out.q[k]) for k in np.flatnonzero(out.converged)]
-    else:
-        raise InvalidInput(f"unknown method {method!r} (valid: multistart, analytic)")
     found = []
     for q in candidates:
         dp, dr = pose_errors(robot, q, T, fid)
@@ -291,17 +325,29 @@ def solve_batch(
 
     Returns:
         One :class:`IKResult` per target (``time`` is the batch's time divided by N).
+
+    Raises:
+        InvalidInput: bad targets, starts, ``retries`` or options.
+        ResourceLimitExceeded: one target's worst case (``2^(retries+1) − 1`` starts of
+            ``max_iter + 1`` iterations) over the sample limit, the results
+            (:data:`RESULT_BYTES` + 8 (3 nq + 8) each) over the memory limit, or a round's
+            starts (:func:`check_starts`: all N first, then ``2^r`` per unsolved target in
+            retry round r) over either limit; each round is checked before it is drawn.
     """
     from .numeric import kernel_solve
 
-    Ts = np.asarray(Ts, dtype=float)
-    if Ts.ndim != 3 or Ts.shape[1:] != (4, 4):
-        raise InvalidInput(f"Ts must have shape (N, 4, 4), got {Ts.shape}")
-    for k in range(Ts.shape[0]):
-        check_target(Ts[k], f"Ts[{k}]")
+    Ts = _targets(Ts)
     fid, name, _ = _prepare(robot, frame, None)
     fast = _fast_options(options)
+    retries = integer(retries, "retries", minimum=0)
+    seeds = 2.0 ** min(retries + 1, 1000) - 1.0  # one target's worst case: 1 + 2 + … + 2^retries
+    require_count(
+        seeds * (fast.max_iter + 1), f"IK iterations of one target after {retries} retry rounds"
+    )
     n = Ts.shape[0]
+    require_memory(n * (RESULT_BYTES + 8.0 * (3 * robot.nq + 8)), f"{n:,} IK results")
+    check_starts(robot, fid, n, fast, f"a batch of {n:,} IK targets")
+    _check_each(Ts)
     if q0 is None:
         starts = np.repeat(_default_start(robot)[None, :], n, axis=0)
     else:
@@ -324,6 +370,9 @@ def solve_batch(
         # Round 0: every target from its start; round r: 2^r fresh seeds per unsolved target,
         # one group per target (the first seed that converges stops the others).
         per = 1 if round_ == 0 else 2**round_
+        if round_:
+            what = f"retry round {round_} of a batch IK: {pending.size:,} × {per:,} starts"
+            check_starts(robot, fid, float(pending.size) * per, fast, what)
         rows = np.repeat(pending, per)
         seeds = starts[pending] if round_ == 0 else random_starts(robot, rng, rows.size)
         out = kernel_solve(robot, fid, Ts[rows], seeds, fast, groups=rows)
@@ -392,17 +441,27 @@ def solve_path(
 
     Returns:
         One :class:`IKResult` per target.
+
+    Raises:
+        InvalidInput: bad targets, start, ``max_step`` or options.
+        ResourceLimitExceeded: the targets' iterations (``N × (1 + 2 max_restarts) ×
+            max_iter``) over the sample limit, or their results (:data:`RESULT_BYTES` + 8 nq
+            each) over the memory limit.
     """
-    Ts = np.asarray(Ts, dtype=float)
-    if Ts.ndim != 3 or Ts.shape[1:] != (4, 4):
-        raise InvalidInput(f"Ts must have shape (N, 4, 4), got {Ts.shape}")
+    Ts = _targets(Ts)
     fid, name, q = _prepare(robot, frame, q0)
+    max_step = number(max_step, "max_step", minimum=0.0, strict=True, finite=False)
     options.setdefault("max_restarts", 0)
     fast = _fast_options(options)
+    n = Ts.shape[0]
+    fast.check_budget(robot, f"the IK of each of {n:,} path targets")
+    starts = n * (1.0 + 2.0 * fast.max_restarts)
+    require_count(starts * max(fast.max_iter, 1), f"IK iterations ({n:,} path targets)")
+    require_memory(n * (RESULT_BYTES + 8.0 * robot.nq), f"{n:,} IK results")
+    _check_each(Ts)
     results = []
-    for k in range(Ts.shape[0]):
-        T = check_target(Ts[k], f"Ts[{k}]")
-        res = solve_fast(robot, T, fid, q, fast)
+    for k in range(n):
+        res = solve_fast(robot, Ts[k], fid, q, fast)
         jump = angular_distance(robot, res.q, q) if k else 0.0
         if res.success and jump > max_step:
             res = replace(
@@ -413,6 +472,21 @@ def solve_path(
         results.append(res)
         q = res.q
     return results
+
+
+def _targets(Ts: ArrayLike) -> FloatArray:
+    """Targets as a real ``(N, 4, 4)`` array (each is checked by :func:`_check_each` once the
+    request has passed the limits)."""
+    Ts = real_array(Ts, "Ts", finite=False)
+    if Ts.ndim != 3 or Ts.shape[1:] != (4, 4):
+        raise InvalidInput(f"Ts must have shape (N, 4, 4), got {Ts.shape}")
+    return Ts
+
+
+def _check_each(Ts: FloatArray) -> None:
+    """Each target a rigid transform (:func:`check_target`, naming ``Ts[k]``)."""
+    for k in range(Ts.shape[0]):
+        check_target(Ts[k], f"Ts[{k}]")
 
 
 # Re-exported tolerances for callers.

@@ -52,7 +52,9 @@ from ..dh import DHTable
 from ..errors import InvalidInput
 from ..kinematics import fk
 from ..robot import LIMIT_TOLERANCE, Robot
+from ..safety import quote
 from ..spatial import FloatArray, check_transform, rot_x, rot_z, transform
+from ..validate import real_array
 
 #: Kinds of closed form, as returned by :func:`analytic_kind`.
 ANALYTIC_KINDS: tuple[str, ...] = ("pieper", "stanford", "planar2r", "planar3r")
@@ -262,7 +264,9 @@ def analytic_reason(robot: Robot, frame: str | None = None) -> str:
         return structure.reason
     if _frame_offset(robot, structure.table, frame) is None:
         name = robot.model.frames[robot.frame_id(frame)].name
-        return f"frame {name!r} moves relative to the last link: the target must be fixed to it"
+        return (
+            f"frame {quote(name)} moves relative to the last link: the target must be fixed to it"
+        )
     return structure.reason
 
 
@@ -686,8 +690,9 @@ def _wrap_into_limits(
             out[i] = value
             inside = False
             continue
-        candidates = [value + _TWO_PI * k for k in range(k_lo, k_hi + 1)]
-        out[i] = min(candidates, key=abs)
+        # |value + 2πk| grows with |k| (|value| ≤ π): the k nearest 0 in range, in O(1) however
+        # wide the limits are
+        out[i] = value + _TWO_PI * min(max(0, k_lo), k_hi)
     return out, inside
 
 
@@ -717,7 +722,7 @@ def check_target(T: ArrayLike, name: str = "T") -> FloatArray:
         InvalidInput: naming what is wrong.
     """
     try:
-        return check_transform(T, name=name)
+        return check_transform(real_array(T, name, finite=False), name=name)
     except InvalidInput as exc:
         raise InvalidInput(f"target pose: {exc}") from None
 

@@ -45,7 +45,9 @@ from numpy.typing import ArrayLike
 
 from ..errors import InvalidInput
 from ..robot import Robot
+from ..safety import quote, require_count
 from ..spatial import FloatArray
+from ..validate import integer, number, pair, positive, real_array
 from .numeric import random_starts
 from .result import TOL_ORIENTATION, TOL_POSITION, IKResult, check_target
 
@@ -99,12 +101,31 @@ class _Problem:
 
 def _vector(values: ArrayLike, size: int, what: str) -> FloatArray:
     try:
-        v = np.asarray(values, dtype=float).reshape(-1)
-    except (TypeError, ValueError):
-        raise InvalidInput(f"{what}: expected {size} numbers") from None
+        v = real_array(values, what, finite=False).reshape(-1)
+    except InvalidInput:
+        raise InvalidInput(f"{what}: expected {size} real numbers") from None
     if v.size != size or not np.all(np.isfinite(v)):
-        raise InvalidInput(f"{what} must be {size} finite numbers, got {v.tolist()}")
+        raise InvalidInput(f"{what} must be {size} finite numbers, got {quote(v.tolist())}")
     return v
+
+
+def _check_settings(
+    max_restarts: Any, time_budget: Any, seed: Any, tol_position: Any, tol_orientation: Any
+) -> tuple[int, float, int, float, float]:
+    """The restart settings and tolerances, checked; the IPOPT iterations they allow (both
+    phases' ``max_iter`` per start) refused over the sample limit."""
+    max_restarts = integer(max_restarts, "max_restarts", minimum=0)
+    per_start = IPOPT_OPTIONS["ipopt.max_iter"] + CLOSEST_OPTIONS["ipopt.max_iter"]
+    require_count(
+        (max_restarts + 1.0) * per_start, f"IPOPT iterations ({max_restarts:,} restarts)"
+    )
+    return (
+        max_restarts,
+        positive(time_budget, "time_budget [s]"),
+        integer(seed, "seed", minimum=0),
+        positive(tol_position, "tol_position [m]"),
+        positive(tol_orientation, "tol_orientation [rad]"),
+    )
 
 
 def solve_constrained(
@@ -163,12 +184,17 @@ def solve_constrained(
 
     Raises:
         InvalidInput: an inconsistent request (named), or a robot with multi-coordinate joints.
+        ResourceLimitExceeded: the IPOPT iterations ``max_restarts`` allows (both phases'
+            ``max_iter`` per start) over the sample limit.
     """
     from ..symbolic import mirror
 
     begin = time.perf_counter()
     if robot.nq != robot.nv:
         raise InvalidInput("the constrained solver needs joints with one coordinate each")
+    max_restarts, time_budget, seed, tol_position, tol_orientation = _check_settings(
+        max_restarts, time_budget, seed, tol_position, tol_orientation
+    )
     fid = robot.frame_id(frame)
     frame_name = robot.model.frames[fid].name
     q0 = robot.check_q(
@@ -181,8 +207,8 @@ def solve_constrained(
         raise InvalidInput("axis and direction go together")
     if cone is not None and axis is None:
         raise InvalidInput("a cone needs axis and direction")
-    if cone is not None and not (0 < cone < math.pi):
-        raise InvalidInput(f"cone half-angle must be in (0, π) rad, got {cone!r}")
+    if cone is not None and not (0 < number(cone, "cone half-angle [rad]") < math.pi):
+        raise InvalidInput(f"cone half-angle must be in (0, π) rad, got {quote(cone)}")
     unit_axis = unit_direction = None
     if axis is not None:
         unit_axis = _vector(axis, 3, "axis")
@@ -193,16 +219,15 @@ def solve_constrained(
         unit_direction = unit_direction / np.linalg.norm(unit_direction)
     box = None
     if position_box is not None:
-        lo, hi = (_vector(v, 3, "position_box") for v in position_box)
+        lo, hi = (_vector(v, 3, "position_box") for v in pair(position_box, "position_box"))
         if np.any(lo > hi):
             raise InvalidInput("position_box: lower corner above upper corner")
         box = (lo, hi)
     sphere = None
     if position_sphere is not None:
-        centre = _vector(position_sphere[0], 3, "position_sphere centre")
-        radius = float(position_sphere[1])
-        if not radius > 0:
-            raise InvalidInput("position_sphere radius must be positive")
+        centre_value, radius_value = pair(position_sphere, "position_sphere (centre, radius)")
+        centre = _vector(centre_value, 3, "position_sphere centre")
+        radius = positive(radius_value, "position_sphere radius [m]")
         sphere = (centre, radius)
     want_position = T is not None
     want_orientation = T is not None and not position_only and axis is None

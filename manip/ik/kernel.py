@@ -100,7 +100,9 @@ from numpy.typing import ArrayLike
 
 from .. import batch_fk as bf
 from ..errors import InvalidInput
+from ..safety import quote, require_count, require_memory
 from ..spatial import FloatArray
+from ..validate import fits, real_array
 
 __all__ = [
     "BACKENDS",
@@ -116,6 +118,8 @@ __all__ = [
     "DLSBatchResult",
     "dls_batch",
     "compiled_available",
+    "row_bytes",
+    "batch_bytes",
     "log3_batch",
     "cache_dir",
     "RIGID_TOLERANCE",
@@ -246,8 +250,8 @@ def _plan(model: pin.Model, frame_id: int) -> _Plan:
             family = "continuous"
         if family not in _INTEGRABLE:
             unsupported = unsupported or (
-                f"joint {model.names[j]!r} ({short}) supports frame "
-                f"{model.frames[frame_id].name!r}; dls_batch handles revolute, continuous, "
+                f"joint {quote(model.names[j])} ({short}) supports frame "
+                f"{quote(model.frames[frame_id].name)}; dls_batch handles revolute, continuous, "
                 "prismatic, translation and planar joints"
             )
             continue
@@ -1141,6 +1145,25 @@ def compiled_available(model: pin.Model, frame_id: int, *, cache: dict[Any, Any]
     return True
 
 
+def row_bytes(nv: int, compiled: bool) -> float:
+    """Bytes per row of :func:`dls_batch` at its peak, its inputs included: the compiled
+    kernel's start copy, result and statistics (measured ≈ 390 for the PUMA 560 and the Panda,
+    with the caller's starts and targets), or the numpy iteration's working arrays (≈ 3.8 KB at
+    6 joints, 4.1 KB at 7)."""
+    return 8.0 * (40 + 2 * nv) if compiled else 8.0 * (160 + 56 * nv)
+
+
+def batch_bytes(
+    model: pin.Model, frame_id: int, rows: float, *, cache: dict[Any, Any], backend: str = "auto"
+) -> float:
+    """Bytes :func:`dls_batch` takes for ``rows`` rows on the backend it will run (``"auto"``:
+    the compiled one when it builds, which this may trigger)."""
+    compiled = backend == "compiled" or (
+        backend == "auto" and compiled_available(model, frame_id, cache=cache)
+    )
+    return float(rows) * row_bytes(int(model.nv), compiled)
+
+
 # ---------------------------------------------------------------------- public API
 #: Problems found by the row checks (C: ``manip_prepare``; numpy: :func:`_prepare_rows`).
 _ROW_PROBLEMS = {
@@ -1195,12 +1218,11 @@ def _array(value: Any, name: str, shape: tuple[int | None, ...], copy: bool = Fa
     FloatArray
 ):
     try:
-        if copy:
-            out = np.array(value, dtype=np.float64, order="C")
-        else:
-            out = np.ascontiguousarray(value, dtype=np.float64)
-    except (TypeError, ValueError):
-        raise InvalidInput(f"{name} must be an array of numbers") from None
+        out = real_array(value, name, finite=False)
+    except InvalidInput:
+        raise InvalidInput(f"{name} must be an array of numbers (real)") from None
+    if copy and isinstance(value, np.ndarray):
+        out = out.copy()
     if out.ndim != len(shape) or any(s is not None and s != d for s, d in zip(shape, out.shape)):
         want = "(" + ", ".join("N" if s is None else str(s) for s in shape)
         want += ",)" if len(shape) == 1 else ")"
@@ -1212,10 +1234,10 @@ def _number(value: Any, name: str, *, low: float = 0.0, allow_low: bool = False)
     try:
         x = float(value)
     except (TypeError, ValueError):
-        raise InvalidInput(f"{name} must be a number, got {value!r}") from None
+        raise InvalidInput(f"{name} must be a number, got {quote(value)}") from None
     if not (math.isfinite(x) and (x > low or (allow_low and x == low))):
         raise InvalidInput(f"{name} must be finite and {'≥' if allow_low else '>'} {low:g}, "
-                           f"got {value!r}")
+                           f"got {quote(value)}")
     return x
 
 
@@ -1245,7 +1267,7 @@ def _options(
     if not (np.isfinite(w).all() and (w > 0.0).all()):
         raise InvalidInput(f"weights must be finite and > 0, got {w}")
     if isinstance(max_iter, (bool, np.bool_)) or not isinstance(max_iter, (int, np.integer)):
-        raise InvalidInput(f"max_iter must be an integer, got {max_iter!r}")
+        raise InvalidInput(f"max_iter must be an integer, got {quote(max_iter)}")
     if max_iter < 0:
         raise InvalidInput(f"max_iter must be >= 0, got {max_iter}")
     return _Options(
@@ -1280,6 +1302,16 @@ def _groups(groups: ArrayLike | None, n: int) -> np.ndarray | None:
         keep = group >= 0
         group[keep] = np.unique(group[keep], return_inverse=True)[1]
     return group
+
+
+def _check_rows(rows: int, max_iter: int, nv: int, compiled: bool) -> None:
+    """Refuse a batch whose iterations (rows × max_iter, each a pose and Jacobian) exceed the
+    sample limit or whose working arrays (:func:`row_bytes`) exceed the memory limit."""
+    iterations, nbytes = float(rows) * max(max_iter, 1), rows * row_bytes(nv, compiled)
+    if not fits(iterations, nbytes):
+        what = f"a batch IK of {rows:,} rows"
+        require_count(iterations, f"IK iterations ({what} × {max_iter} steps)")
+        require_memory(nbytes, what)
 
 
 def dls_batch(
@@ -1346,12 +1378,16 @@ def dls_batch(
         InvalidInput: bad shapes, non-finite targets or configurations, a target that is not a
             rigid transform, NaN or crossed limits, non-positive weights or parameters, unknown
             backend, or (numpy backend) a joint type the kernel cannot integrate.
+        ResourceLimitExceeded: rows × ``max_iter`` over the sample limit, or the rows' working
+            arrays (:func:`row_bytes`) over the memory limit.
         CompilerNotFound: ``backend="compiled"`` and no C compiler.
         CompilationFailed: ``backend="compiled"`` and the kernel does not build or verify, or
             the frame is behind a joint type that batch_fk does not trace.
     """
-    if backend not in BACKENDS:
-        raise InvalidInput(f"unknown batch IK backend {backend!r} (valid: {', '.join(BACKENDS)})")
+    if not isinstance(backend, str) or backend not in BACKENDS:
+        raise InvalidInput(
+            f"unknown batch IK backend {quote(backend)} (valid: {', '.join(BACKENDS)})"
+        )
     frame_id = bf._check_frame(model, frame_id)
     Tt = _array(targets, "targets", (None, 4, 4))
     n = Tt.shape[0]
@@ -1384,6 +1420,7 @@ def dls_batch(
         except bf.CompiledBackendError:
             if backend == "compiled":
                 raise
+    _check_rows(n, opt.max_iter, int(model.nv), library is not None)
     if library is not None:
         stats = np.zeros((n, 4))
         solved = None if group is None else np.zeros(int(group.max(initial=0)) + 1, np.uint8)

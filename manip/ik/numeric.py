@@ -19,7 +19,9 @@ import pinocchio as pin
 
 from ..errors import InvalidInput
 from ..robot import Robot
+from ..safety import quote, require_count, require_memory
 from ..spatial import FloatArray
+from ..validate import fits, flag, integer, positive
 from .result import TOL_ORIENTATION, TOL_POSITION, IKResult, pose_errors
 
 
@@ -52,12 +54,40 @@ class FastOptions:
     def __post_init__(self) -> None:
         for name in ("tol_position", "tol_orientation", "time_budget"):
             value = getattr(self, name)
-            if not (isinstance(value, (int, float)) and value > 0 and math.isfinite(value)):
-                raise InvalidInput(f"{name} must be a positive number, got {value!r}")
+            try:
+                checked = positive(value, name)
+            except InvalidInput:
+                raise InvalidInput(
+                    f"{name} must be a positive number, got {quote(value)}"
+                ) from None
+            if checked is not value:
+                object.__setattr__(self, name, checked)
         for name in ("max_iter", "max_restarts", "seed"):
             value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, int) or value < 0:
-                raise InvalidInput(f"{name} must be a non-negative integer, got {value!r}")
+            try:
+                checked = integer(value, name, minimum=0)
+            except InvalidInput:
+                raise InvalidInput(
+                    f"{name} must be a non-negative integer, got {quote(value)}"
+                ) from None
+            if checked is not value:
+                object.__setattr__(self, name, checked)
+        if self.position_only is not False and self.position_only is not True:
+            object.__setattr__(self, "position_only", flag(self.position_only, "position_only"))
+
+    def check_budget(self, robot: Robot, what: str = "an IK solve") -> None:
+        """Refuse settings whose iterations (``max_iter`` per start, the start and twice
+        ``max_restarts`` starts: the seeded table and one fresh round) exceed the sample limit,
+        or whose restart table and kernel rows (numpy's figure,
+        :func:`~manip.ik.kernel.row_bytes`) exceed the memory limit."""
+        from .kernel import row_bytes  # the kernel module loads when a solve needs it
+
+        iterations = (1.0 + 2.0 * self.max_restarts) * max(self.max_iter, 1)
+        rows = max(self.max_restarts, 1)
+        nbytes = rows * (row_bytes(robot.nv, False) + 8.0 * (16 + robot.nq))
+        if not fits(iterations, nbytes):
+            require_count(iterations, f"IK iterations ({what})")
+            require_memory(nbytes, f"{what} with {self.max_restarts:,} restarts")
 
 
 def sampling_bounds(robot: Robot) -> tuple[FloatArray, FloatArray]:
@@ -71,7 +101,13 @@ def sampling_bounds(robot: Robot) -> tuple[FloatArray, FloatArray]:
 
 
 def random_starts(robot: Robot, rng: np.random.Generator, n: int) -> FloatArray:
-    """``n`` configurations drawn uniformly inside the (finite) limits, ``(n, nq)``."""
+    """``n`` configurations drawn uniformly inside the (finite) limits, ``(n, nq)``.
+
+    Raises:
+        ResourceLimitExceeded: their ``8 nq`` bytes each over the memory limit.
+    """
+    n = integer(n, "n (starts)", minimum=0)
+    require_memory(8.0 * n * robot.nq, f"{n:,} random IK starts")
     lower, upper = sampling_bounds(robot)
     if robot.nq == robot.nv:
         return rng.uniform(lower, upper, size=(n, robot.nq))
@@ -134,7 +170,8 @@ def solve_fast(
 
     The start configuration is tried alone first (it converges for most everyday targets); then
     the ``max_restarts`` starts of :func:`seed_table` in one grouped call; when the time budget
-    allows, once more from fresh random starts.
+    allows, once more from fresh random starts. The public entry points have checked the
+    options against the limits in force (:meth:`FastOptions.check_budget`).
     """
     start = time.perf_counter()
     frame = robot.model.frames[frame_id].name

@@ -13,6 +13,7 @@ from numpy.typing import ArrayLike
 from ..errors import InvalidInput
 from ..robot import Robot
 from ..spatial import FloatArray
+from ..validate import real_array
 
 #: Default tolerances of a solved target: position [m], orientation [rad].
 TOL_POSITION = 1e-6
@@ -33,7 +34,8 @@ class IKResult:
             for position-only targets).
         iterations: Solver iterations (summed over restarts).
         restarts: Starts tried after the first.
-        time: Wall-clock time [s].
+        time: Wall-clock time [s] (in :meth:`to_dict` only when asked for: it differs between
+            identical runs).
         solver: ``"fast"``, ``"casadi"`` or ``"analytic"``.
         reason: One line: ``"converged"`` or why not (unreachable, time budget, …).
         frame: The frame that was placed.
@@ -53,25 +55,32 @@ class IKResult:
     frame: str
     solutions: list[FloatArray] = field(default_factory=list)
 
-    def to_dict(self) -> dict[str, Any]:
-        """JSON-ready dict (the ``manip ik --json`` shape, plus the iteration counts)."""
+    def to_dict(self, timings: bool = False) -> dict[str, Any]:
+        """JSON-ready dict (the ``manip ik --json`` shape, plus the iteration counts).
+
+        Args:
+            timings: Add ``"timings": {"time_s": …}`` (the wall-clock time). Off, the same
+                inputs give the same dict.
+        """
 
         def f(x: float) -> float | None:
             return float(x) if math.isfinite(x) else None
 
-        return {
+        out = {
             "frame": self.frame,
             "success": bool(self.success),
             "q": [float(v) for v in self.q],
             "position_error": f(self.position_error),
             "orientation_error": f(self.orientation_error),
             "solver": self.solver,
-            "time_s": float(self.time),
             "iterations": int(self.iterations),
             "restarts": int(self.restarts),
             "reason": self.reason,
             "solutions": [[float(v) for v in s] for s in self.solutions],
         }
+        if timings:
+            out["timings"] = {"time_s": float(self.time)}
+        return out
 
 
 def check_target(T: ArrayLike, name: str = "T") -> FloatArray:
@@ -81,9 +90,9 @@ def check_target(T: ArrayLike, name: str = "T") -> FloatArray:
         InvalidInput: not 4×4, not finite, not a rotation and translation.
     """
     try:
-        T = np.asarray(T, dtype=float)
-    except (TypeError, ValueError):
-        raise InvalidInput(f"{name}: expected a 4×4 transform of numbers") from None
+        T = real_array(T, name, finite=False)
+    except InvalidInput:
+        raise InvalidInput(f"{name}: expected a 4×4 transform of real numbers") from None
     if T.shape != (4, 4):
         raise InvalidInput(f"{name} must be a 4×4 transform, got shape {T.shape}")
     if not np.isfinite(T).all():

@@ -23,6 +23,7 @@ Implementations:
 from __future__ import annotations
 
 import math
+import sys
 from abc import ABC, abstractmethod
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -33,7 +34,10 @@ from numpy.typing import ArrayLike
 from scipy.interpolate import PPoly
 
 from ..errors import InvalidInput
+from ..safety import quote, require_count, require_memory
+from ..safety.budget import format_count
 from ..spatial import FloatArray
+from ..validate import fits, integer, real_array
 
 if TYPE_CHECKING:  # pragma: no cover
     from ..robot import Robot
@@ -55,10 +59,19 @@ DERIVATIVES = ("q", "qd", "qdd", "jerk")
 #: Relative slack of the limit checks (a limit met to rounding is met).
 LIMIT_SLACK = 1e-9
 
+#: Samples of :meth:`Trajectory.times` when neither ``dt`` nor ``n`` is given.
+DEFAULT_TIMES = 201
+
+
+def finite_count(x: float) -> float:
+    """``x``, or the largest float for an overflowed (infinite) count, so that an absurd request
+    is still a number the limits refuse."""
+    return x if math.isfinite(x) else sys.float_info.max
+
 
 def as_times(t: ArrayLike, what: str = "t") -> FloatArray:
-    """Times as a 1-D float array, checked finite [s]."""
-    t = np.atleast_1d(np.asarray(t, dtype=float))
+    """Times as a 1-D float array, checked real and finite [s]."""
+    t = np.atleast_1d(real_array(t, what, finite=False))
     if t.ndim != 1:
         raise InvalidInput(f"{what} must be a scalar or a 1-D array of times, got shape {t.shape}")
     if not np.all(np.isfinite(t)):
@@ -135,9 +148,12 @@ class Trajectory(ABC):
         Returns:
             Shape (N, dof) (N = 1 for a scalar t).
         """
-        if order not in (0, 1, 2, 3):
-            raise InvalidInput(f"derivative order must be 0, 1, 2 or 3, got {order!r}")
+        if isinstance(order, bool) or order not in (0, 1, 2, 3):
+            raise InvalidInput(f"derivative order must be 0, 1, 2 or 3, got {quote(order)}")
         t = as_times(t)
+        nbytes = 8.0 * t.size * self.dof * (1 + self.temporaries)
+        if not fits(nbytes=nbytes):
+            require_memory(nbytes, f"a trajectory evaluated at {t.size:,} times")
         inside = np.clip(t, 0.0, self.duration)
         out = np.asarray(self._evaluate(inside, order), dtype=float).reshape(t.size, self.dof)
         if order > 0:
@@ -172,18 +188,65 @@ class Trajectory(ABC):
         Args:
             dt: Largest spacing [s] (the spacing is shrunk so that the end is a sample).
             n: Number of samples instead (≥ 2). Default: 201 samples.
+
+        Raises:
+            InvalidInput: a bad ``dt`` or ``n``, or both.
+            ResourceLimitExceeded: more samples than the sample limit (their 8 bytes each over
+                the memory limit).
+        """
+        count = self.sample_count(dt, n=n)
+        self.check_sampling(count, 8.0 * count)
+        return np.linspace(0.0, self.duration, int(count))
+
+    def sample_count(self, dt: float | None = None, *, n: int | None = None) -> int:
+        """How many times :meth:`times` gives for ``dt`` or ``n`` (nothing is allocated).
+
+        Raises:
+            InvalidInput: a bad ``dt`` or ``n``, or both.
         """
         if dt is not None and n is not None:
             raise InvalidInput("give dt or n, not both")
         if dt is not None:
-            if not (math.isfinite(dt) and dt > 0):
-                raise InvalidInput(f"dt must be a positive number of seconds, got {dt!r}")
-            n = max(2, int(math.ceil(self.duration / dt - 1e-9)) + 1)
-        elif n is None:
-            n = 201
-        if isinstance(n, bool) or int(n) != n or n < 2:
-            raise InvalidInput(f"n must be an integer ≥ 2, got {n!r}")
-        return np.linspace(0.0, self.duration, int(n))
+            try:
+                dt = positive(dt, "dt")
+            except InvalidInput:
+                raise InvalidInput(
+                    f"dt must be a positive number of seconds, got {quote(dt)}"
+                ) from None
+            return max(2, math.ceil(finite_count(self.duration / dt) - 1e-9) + 1)
+        if n is None:
+            return DEFAULT_TIMES
+        try:
+            return integer(n, "n", minimum=2)
+        except InvalidInput:
+            raise InvalidInput(f"n must be an integer ≥ 2, got {quote(n)}") from None
+
+    def sample_bytes(self, n: float) -> float:
+        """Bytes :meth:`sample` takes at ``n`` times: the times and ≈ 5 more arrays of one value
+        per time (clipped times, masks, a timing law's s, ṡ, s̈), q, q̇, q̈ and jerk, and the
+        evaluation's temporaries (:attr:`temporaries` per joint; measured at 6 joints: 210
+        bytes per sample for a piecewise polynomial, 480 for a time-parameterised path)."""
+        return 8.0 * float(n) * (6 + (4 + self.temporaries) * self.dof)
+
+    @property
+    def temporaries(self) -> int:
+        """Arrays of ``(N, dof)`` an evaluation makes besides its result."""
+        return 1
+
+    def check_sampling(self, count: float, nbytes: float) -> None:
+        """Refuse sampling at ``count`` times over the sample limit, or ``nbytes`` (what the
+        caller will allocate for them) over the memory limit.
+
+        Raises:
+            ResourceLimitExceeded: over a limit (the message names the duration and the
+                count).
+        """
+        if fits(count, nbytes):
+            return
+        require_count(count, f"trajectory samples for a {self.duration:.4g} s trajectory")
+        require_memory(
+            nbytes, f"a {self.duration:.4g} s trajectory sampled at {format_count(count)} times"
+        )
 
     def sample(
         self, t: ArrayLike | None = None, *, dt: float | None = None, n: int | None = None
@@ -194,7 +257,14 @@ class Trajectory(ABC):
             t: Times [s]; default :meth:`times` with ``dt`` or ``n``.
             dt: Spacing of the default times [s].
             n: Number of default times.
+
+        Raises:
+            InvalidInput: bad times, ``dt`` or ``n``.
+            ResourceLimitExceeded: more samples than the sample limit, or their arrays
+                (:meth:`sample_bytes`) over the memory limit; checked before any is made.
         """
+        count = self.sample_count(dt, n=n) if t is None else np.size(t)
+        self.check_sampling(count, self.sample_bytes(count))
         t = self.times(dt, n=n) if t is None else as_times(t)
         q, qd, qdd, jerk = (self.evaluate(t, k) for k in range(4))
         return TrajectorySample(t=t, q=q, qd=qd, qdd=qdd, jerk=jerk)
@@ -222,7 +292,7 @@ class Trajectory(ABC):
 
     def with_duration(self, duration: float) -> Trajectory:
         """The same path, time-scaled to last ``duration`` [s]."""
-        duration = positive(duration, "duration")
+        duration = positive_duration(duration)
         return self.time_scaled(duration / self.duration)
 
     def then(self, other: Trajectory, *, tol: float = 1e-9) -> Trajectory:
@@ -253,10 +323,20 @@ class Trajectory(ABC):
 
         Returns:
             The :class:`LimitCheck`, with the worst ratio per quantity and joint.
+
+        Raises:
+            InvalidInput: ``limits`` for another joint count, bad ``samples``.
+            ResourceLimitExceeded: the samples (their arrays ≈ 8 (4 + 11 dof) bytes each) over
+                the limits in force.
         """
+        if not isinstance(limits, Limits):
+            raise InvalidInput(f"limits must be a Limits, got {type(limits).__name__}")
         if limits.dof != self.dof:
             raise InvalidInput(f"limits are for {limits.dof} joints, trajectory has {self.dof}")
-        t = np.union1d(self.times(n=max(2, int(samples))), self.breakpoints())
+        samples = integer(samples, "samples", minimum=2)
+        count = samples + self.breakpoints().size
+        self.check_sampling(count, max(self.sample_bytes(count), 8.0 * count * (4 + 11 * self.dof)))
+        t = np.union1d(self.times(n=samples), self.breakpoints())
         s = self.sample(t)
         ratios: dict[str, FloatArray] = {}
         worst_time: dict[str, float] = {}
@@ -287,14 +367,33 @@ class Trajectory(ABC):
         return LimitCheck(ratios=ratios, worst_time=worst_time, samples=int(t.size))
 
 
+#: Shortest and longest durations accepted [s]: outside, a polynomial's coefficients
+#: (``Δq / T⁵``) and the timing laws' ``L / T²`` overflow or underflow.
+MIN_DURATION = 1e-9
+MAX_DURATION = 1e15
+
+
+def positive_duration(value: Any, what: str = "duration") -> float:
+    """A duration [s] in [:data:`MIN_DURATION`, :data:`MAX_DURATION`], or a one-line error
+    naming ``what``."""
+    T = positive(value, what)
+    if not MIN_DURATION <= T <= MAX_DURATION:
+        raise InvalidInput(
+            f"{what} must lie in [{MIN_DURATION:g}, {MAX_DURATION:g}] s, got {quote(value)}"
+        )
+    return T
+
+
 def positive(value: Any, what: str) -> float:
     """A positive finite number (a duration [s], a factor), or a one-line error naming ``what``."""
+    if isinstance(value, (bool, np.bool_, str, bytes, complex, np.complexfloating)):
+        raise InvalidInput(f"{what} must be a number, got {quote(value)}")
     try:
         x = float(value)
-    except (TypeError, ValueError):
-        raise InvalidInput(f"{what} must be a number, got {value!r}") from None
+    except (TypeError, ValueError, OverflowError):
+        raise InvalidInput(f"{what} must be a number, got {quote(value)}") from None
     if not (math.isfinite(x) and x > 0):
-        raise InvalidInput(f"{what} must be positive and finite, got {value!r}")
+        raise InvalidInput(f"{what} must be positive and finite, got {quote(value)}")
     return x
 
 
@@ -332,9 +431,9 @@ class Limits:
     effort: FloatArray
 
     def __post_init__(self) -> None:
-        n = np.asarray(self.lower).size
+        n = np.size(self.lower)
         for name in ("lower", "upper", "velocity", "acceleration", "jerk", "effort"):
-            value = np.asarray(getattr(self, name), dtype=float).reshape(-1)
+            value = real_array(getattr(self, name), f"{name} limits", finite=False).reshape(-1)
             if value.size != n:
                 raise InvalidInput(f"{name} limits have {value.size} values, expected {n}")
             if np.any(np.isnan(value)):
@@ -388,9 +487,14 @@ class Limits:
         def pick(given: Any, default: FloatArray, what: str) -> FloatArray:
             if given is None:
                 return np.where(default > 0, default, np.inf)
-            value = np.broadcast_to(np.asarray(given, dtype=float), (dof,)).copy()
+            value = real_array(given, f"{what} limits", finite=False)
+            if value.size not in (1, dof) or value.ndim > 1:
+                raise InvalidInput(
+                    f"{what} limits must be one value or {dof} (one per joint), got {value.size}"
+                )
+            value = np.broadcast_to(value.reshape(-1), (dof,)).copy()
             if np.any(~(value > 0)):
-                raise InvalidInput(f"{what} limits must be positive, got {given!r}")
+                raise InvalidInput(f"{what} limits must be positive, got {quote(given)}")
             return value
 
         inf = np.full(dof, np.inf)
@@ -485,8 +589,8 @@ class PiecewisePolynomial(Trajectory):
     """
 
     def __init__(self, breakpoints: ArrayLike, coefficients: ArrayLike, method: str = "") -> None:
-        x = np.asarray(breakpoints, dtype=float).reshape(-1)
-        c = np.asarray(coefficients, dtype=float)
+        x = real_array(breakpoints, "breakpoints", finite=False).reshape(-1)
+        c = real_array(coefficients, "coefficients", finite=False)
         if c.ndim == 2:
             c = c[:, :, None]
         if c.ndim != 3 or x.size != c.shape[1] + 1 or c.shape[1] < 1:
@@ -533,8 +637,8 @@ class PiecewisePolynomial(Trajectory):
             method: Name of the generator.
         """
         t = as_times(t)
-        q = np.atleast_2d(np.asarray(q, dtype=float))
-        qd = np.atleast_2d(np.asarray(qd, dtype=float))
+        q = np.atleast_2d(real_array(q, "q"))
+        qd = np.atleast_2d(real_array(qd, "qd"))
         if q.shape[0] != t.size or qd.shape != q.shape:
             raise InvalidInput(
                 f"need one row of q and qd per knot: {t.size} knots, q {q.shape}, qd {qd.shape}"
@@ -550,7 +654,7 @@ class PiecewisePolynomial(Trajectory):
             c3 = (-2 * dq + (v0 + v1) * h) / h**3
             c = np.stack([c3, c2, v0, q0])
         else:
-            qdd = np.atleast_2d(np.asarray(qdd, dtype=float))
+            qdd = np.atleast_2d(real_array(qdd, "qdd"))
             if qdd.shape != q.shape:
                 raise InvalidInput(f"qdd has shape {qdd.shape}, expected {q.shape}")
             a0, a1 = qdd[:-1], qdd[1:]
@@ -651,6 +755,10 @@ class TimeParameterized(Trajectory):
     def breakpoints(self) -> FloatArray:
         return self.timing.breakpoints()
 
+    @property
+    def temporaries(self) -> int:
+        return 6  # the path's derivatives at s(t) and the chain rule's products
+
     def _evaluate(self, t: FloatArray, order: int) -> FloatArray:
         s = np.clip(self.timing.evaluate(t, 0)[:, 0], 0.0, self.path.duration)
         if order == 0:
@@ -685,6 +793,10 @@ class _TimeScaled(Trajectory):
     def breakpoints(self) -> FloatArray:
         return self.inner.breakpoints() * self.factor
 
+    @property
+    def temporaries(self) -> int:
+        return self.inner.temporaries + 1
+
     def _evaluate(self, t: FloatArray, order: int) -> FloatArray:
         return self.inner.evaluate(t / self.factor, order) / self.factor**order
 
@@ -711,6 +823,10 @@ class _Concatenated(Trajectory):
         return np.unique(
             np.concatenate([p.breakpoints() + s for p, s in zip(self.parts, self._starts)])
         )
+
+    @property
+    def temporaries(self) -> int:
+        return max(p.temporaries for p in self.parts) + 1
 
     def _evaluate(self, t: FloatArray, order: int) -> FloatArray:
         index = np.clip(np.searchsorted(self._starts, t, side="right") - 1, 0, len(self.parts) - 1)

@@ -24,13 +24,15 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..errors import InvalidInput
+from ..safety import quote
 from ..spatial import FloatArray
-from .base import PiecewisePolynomial
+from ..validate import real_array
+from .base import PiecewisePolynomial, positive_duration
 from .polynomial import (
     DURATION_SLACK,
+    check_long,
     joint_vector,
     limit_vector,
-    positive,
     waypoint_array,
 )
 
@@ -70,9 +72,9 @@ def lspb_min_time(
     Returns:
         Minimum durations, the shape of the broadcast inputs [s].
     """
-    d = np.abs(np.asarray(distance, dtype=float))
-    v = np.asarray(vmax, dtype=float)
-    a = np.asarray(amax, dtype=float)
+    d = np.abs(real_array(distance, "distance", finite=False))
+    v = real_array(vmax, "vmax", finite=False)
+    a = real_array(amax, "amax", finite=False)
     with np.errstate(divide="ignore", invalid="ignore"):
         trapezoid = d * (a / v) >= v
         t = np.where(trapezoid, d / v + v / a, 2.0 * np.sqrt(d / a))
@@ -100,9 +102,9 @@ def blend_time(
     Raises:
         InvalidInput: an acceleration is too small for the duration.
     """
-    t = positive(duration, "duration")
-    d = np.abs(np.asarray(thetaf, dtype=float) - np.asarray(theta0, dtype=float))
-    a = np.abs(np.asarray(acceleration, dtype=float))
+    t = positive_duration(duration)
+    d = np.abs(real_array(thetaf, "thetaf") - real_array(theta0, "theta0"))
+    a = np.abs(real_array(acceleration, "acceleration", finite=False))
     a, d = np.broadcast_arrays(a, d)
     need = 4.0 * d / t**2
     short = a < need * (1.0 - DURATION_SLACK)
@@ -159,8 +161,8 @@ class _Pieces:
 
 
 def _check_mode(blends: str) -> None:
-    if blends not in BLEND_MODES:
-        raise InvalidInput(f"blends must be one of {', '.join(BLEND_MODES)}, got {blends!r}")
+    if not isinstance(blends, str) or blends not in BLEND_MODES:
+        raise InvalidInput(f"blends must be one of {', '.join(BLEND_MODES)}, got {quote(blends)}")
 
 
 def lspb(
@@ -209,7 +211,7 @@ def lspb(
     amax_ = limit_vector(amax, "amax", dof, finite=True)
     vmax_ = limit_vector(vmax, "vmax", dof)
     _check_mode(blends)
-    T = None if duration is None else positive(duration, "duration")
+    T = None if duration is None else positive_duration(duration)
     delta = a1 - a0
     dist = np.abs(delta)
     moving = dist > 0
@@ -223,7 +225,7 @@ def lspb(
         A = float(np.min(amax_[moving] / dist[moving]))
         t_min = _common_min_time(delta, vmax_, amax_)
         if T is None:
-            T = t_min
+            T = check_long(t_min, "vmax/amax")
             tb = V / A if A / V >= V else T / 2.0
         else:
             _check_long_enough(T, t_min)
@@ -237,7 +239,7 @@ def lspb(
         return pieces.build(T)
     t_min = float(np.max(lspb_min_time(dist, vmax_, amax_)))
     if T is None:
-        T = t_min
+        T = check_long(t_min, "vmax/amax")
     else:
         _check_long_enough(T, t_min)
     tb = blend_time(a0, a1, T, amax_)
@@ -405,15 +407,16 @@ def _segment_durations(
     if durations is not None:
         if duration is not None:
             raise InvalidInput("give durations or duration, not both")
-        td = np.asarray(durations, dtype=float).reshape(-1)
+        td = real_array(durations, "durations", finite=False).reshape(-1)
         if td.size != m:
             raise InvalidInput(f"durations has {td.size} values, expected {m} (one per segment)")
         if not np.all(np.isfinite(td)) or np.any(td <= 0):
-            raise InvalidInput(f"durations must be positive and finite, got {durations!r}")
+            raise InvalidInput(f"durations must be positive and finite, got {quote(durations)}")
         return td, True
     if duration is None:
+        check_long(float(np.sum(minimum)), "vmax/amax")
         return minimum, False
-    T = positive(duration, "duration")
+    T = positive_duration(duration)
     total = float(np.sum(minimum))
     _check_long_enough(T, total)
     return minimum * (T / total), True
@@ -483,15 +486,15 @@ def lspb_via(
     vmax_ = limit_vector(vmax, "vmax", dof)
     if exact is True:
         exact = "pseudo"
-    if exact is not False and exact not in EXACT_MODES:
-        raise InvalidInput(f"exact must be False, True, 'stop' or 'pseudo', got {exact!r}")
+    if exact is not False and not (isinstance(exact, str) and exact in EXACT_MODES):
+        raise InvalidInput(f"exact must be False, True, 'stop' or 'pseudo', got {quote(exact)}")
     if duration is not None:
-        positive(duration, "duration")
+        positive_duration(duration)
     if n == 2 and exact != "stop":
         if durations is not None:
             if duration is not None:
                 raise InvalidInput("give durations or duration, not both")
-            td = np.asarray(durations, dtype=float).reshape(-1)
+            td = real_array(durations, "durations", finite=False).reshape(-1)
             if td.size != 1:
                 raise InvalidInput(f"durations has {td.size} values, expected 1 (one per segment)")
             duration = float(td[0])

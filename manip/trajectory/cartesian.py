@@ -58,7 +58,10 @@ from numpy.typing import ArrayLike
 
 from ..errors import InvalidInput, ManipError
 from ..robot import Robot
+from ..safety import quote, require_count, require_memory
+from ..safety.budget import format_count
 from ..spatial import FloatArray
+from ..validate import choice, integer, real_array
 from .base import (
     LIMIT_SLACK,
     LimitCheck,
@@ -66,7 +69,9 @@ from .base import (
     PiecewisePolynomial,
     TimeParameterized,
     Trajectory,
+    finite_count,
     positive,
+    positive_duration,
 )
 from .paths import CartesianPath, LinePath, rotation_angles
 
@@ -104,6 +109,9 @@ PATH_TOLERANCE = 1e-9
 RESCUE_STEP = 0.5
 #: A given start configuration must place the frame this close to the path's start [m], [rad].
 START_TOLERANCE = 1e-6
+#: Bytes per knot (its pose, IK result, derivatives and measures; measured ≈ 4.8 KB at 618
+#: knots of the PUMA 560, fixed costs included) besides 80 per configuration coordinate.
+KNOT_BYTES = 4096
 
 
 class CartesianPathError(ManipError):
@@ -219,8 +227,9 @@ class CartesianTrajectory:
         problems: The problems found, in path order.
         deviation: Distances from the path at and between the knots.
         limit_check: The trajectory's :class:`LimitCheck` (None without a trajectory).
-        ik_time: Wall-clock time of the knots' IK [s].
-        elapsed: Wall-clock time of the whole computation [s].
+        ik_time: Wall-clock time of the knots' IK [s] (in :meth:`timings`, not in
+            :meth:`to_dict` unless asked for).
+        elapsed: Wall-clock time of the whole computation [s] (likewise).
     """
 
     robot: str
@@ -279,7 +288,7 @@ class CartesianTrajectory:
         unit = self.path.unit
         lines = [
             f"{self.robot}: {self.path.kind} path of {self.path.length:.4g} {unit} for frame "
-            f"{self.frame!r}, {self.duration:.4g} s, {self.s.size} knots: {state}"
+            f"{quote(self.frame)}, {self.duration:.4g} s, {self.s.size} knots: {state}"
         ]
         if self.deviation is not None:
             d = self.deviation
@@ -298,10 +307,20 @@ class CartesianTrajectory:
         lines.extend(f"  {p.message}" for p in self.problems)
         return "\n".join(lines)
 
-    def to_dict(self) -> dict[str, Any]:
-        """Plain values, ready for JSON (knots, problems, deviation; no samples)."""
+    def timings(self) -> dict[str, float]:
+        """Wall-clock seconds of the computation, which differ between identical runs:
+        ``ik_time_s`` (the knots' IK) and ``elapsed_s`` (the whole call)."""
+        return {"ik_time_s": float(self.ik_time), "elapsed_s": float(self.elapsed)}
+
+    def to_dict(self, timings: bool = False) -> dict[str, Any]:
+        """Plain values, ready for JSON (knots, problems, deviation; no samples).
+
+        Args:
+            timings: Add ``"timings"`` (:meth:`timings`). Off, the same inputs give the same
+                dict.
+        """
         m, s = self.min_manipulability
-        return {
+        out = {
             "robot": self.robot,
             "frame": self.frame,
             "path": {"kind": self.path.kind, "length": self.path.length, "unit": self.path.unit},
@@ -320,9 +339,10 @@ class CartesianTrajectory:
             "problems": [p.to_dict() for p in self.problems],
             "deviation": None if self.deviation is None else self.deviation.to_dict(),
             "limits": None if self.limit_check is None else self.limit_check.to_dict(),
-            "ik_time_s": self.ik_time,
-            "elapsed_s": self.elapsed,
         }
+        if timings:
+            out["timings"] = self.timings()
+        return out
 
 
 def _finite_or_none(x: Any) -> float | None:
@@ -368,8 +388,7 @@ def path_timing(
     Raises:
         InvalidInput: ``duration`` together with a cap, a non-positive value, unknown profile.
     """
-    if profile not in PROFILES:
-        raise InvalidInput(f"unknown timing profile {profile!r} (valid: {', '.join(PROFILES)})")
+    choice(profile, "timing profile", PROFILES)
     L = path.length
     caps = {
         "speed": speed,
@@ -386,7 +405,7 @@ def path_timing(
             raise InvalidInput(
                 f"give a duration or speed/acceleration limits, not both ({given[0]})"
             )
-        T = positive(duration, "duration")
+        T = positive_duration(duration)
         if profile == "quintic":
             return _quintic(L, T)
         tb = T / 3.0
@@ -415,8 +434,18 @@ def path_timing(
 
 
 def _trapezoid(L: float, v: float, a: float, tb: float) -> PiecewisePolynomial:
-    """Accelerate at a for tb, cruise at v, brake at a for tb (v = a tb)."""
+    """Accelerate at a for tb, cruise at v, brake at a for tb (v = a tb).
+
+    Raises:
+        InvalidInput: blends too short next to the cruise to be told apart in floating point
+            (a speed far too small for the acceleration).
+    """
     cruise = L / v - tb
+    if tb < 1e-12 * cruise:
+        raise InvalidInput(
+            f"a speed of {v:.3g} with an acceleration of {a:.3g} makes a {cruise:.3g} s cruise "
+            f"with {tb:.3g} s blends, too short to resolve: give a larger speed or duration"
+        )
     x = [0.0, tb]
     c = [[a / 2, 0.0, 0.0]]
     if cruise > 1e-12 * tb:
@@ -586,25 +615,35 @@ class _Context:
         return distance, position, orientation
 
 
-def _knot_parameters(path: CartesianPath, knots: int | None, step: float | None) -> FloatArray:
+def _knot_parameters(
+    path: CartesianPath, knots: int | None, step: float | None, robot: Robot
+) -> FloatArray:
+    """Knot parameters along ``s``, refused (before they are made) when their IK would exceed
+    the limits in force (:func:`_check_knots`)."""
     if knots is not None and step is not None:
         raise InvalidInput("give knots or step, not both")
     L = path.length
     if knots is not None:
-        if isinstance(knots, bool) or int(knots) != knots or knots < 2:
-            raise InvalidInput(f"knots must be an integer >= 2, got {knots!r}")
-        step = L / (int(knots) - 1)
+        knots = integer(knots, "knots", minimum=2)
+        step = L / (knots - 1)
     elif step is None:
         step = DEFAULT_STEP if path.unit == "m" else DEFAULT_STEP_ANGLE
     else:
         step = positive(step, f"step [{path.unit}]")
-    breaks = path.breakpoints()
-    parts = []
-    for a, b in zip(breaks[:-1], breaks[1:]):
-        n = max(1, int(math.ceil((b - a) / step - 1e-9)))
-        parts.append(np.linspace(a, b, n + 1)[:-1])
+    spans = list(zip(path.breakpoints()[:-1], path.breakpoints()[1:]))
+    counts = [max(1, math.ceil(finite_count(float(b - a) / step) - 1e-9)) for a, b in spans]
+    _check_knots(robot, float(sum(counts)) + 1.0, f"step {step:.3g} {path.unit}")
+    parts = [np.linspace(a, b, n + 1)[:-1] for (a, b), n in zip(spans, counts)]
     parts.append([L])
     return np.concatenate(parts)
+
+
+def _check_knots(robot: Robot, knots: float, why: str) -> None:
+    """Refuse ``knots`` knots (one path IK each) over the sample limit, or their
+    ``KNOT_BYTES + 80 nq`` bytes each over the memory limit."""
+    what = f"{format_count(knots)} Cartesian path knots ({why})"
+    require_count(knots, f"path knots ({why})")
+    require_memory(knots * (KNOT_BYTES + 80.0 * robot.nq), what)
 
 
 # ---------------------------------------------------------------------- failures
@@ -855,8 +894,8 @@ def cartesian_trajectory(
     ik_tolerance = positive(ik_tolerance, "ik_tolerance")
     singular_tol = positive(singular_tol, "singular_tol")
     max_step = positive(max_step, "max_step")
-    if isinstance(max_refine, bool) or int(max_refine) != max_refine or max_refine < 0:
-        raise InvalidInput(f"max_refine must be a non-negative integer, got {max_refine!r}")
+    max_refine = integer(max_refine, "max_refine", minimum=0)
+    seed = integer(seed, "seed", minimum=0)
     limits = Limits.from_robot(robot) if limits is None else limits
     if not isinstance(limits, Limits) or limits.dof != robot.nv:
         raise InvalidInput(f"limits must be a Limits for {robot.nv} joints")
@@ -869,7 +908,7 @@ def cartesian_trajectory(
         angular_acceleration=angular_acceleration,
         profile=profile,
     )
-    s = _knot_parameters(path, knots, step)
+    s = _knot_parameters(path, knots, step, robot)
     poses = path.pose(s)
     ctx = _Context(robot, path, frame, bool(position_only), tolerance, ik_tolerance, seed)
 
@@ -882,7 +921,7 @@ def cartesian_trajectory(
         dp, dr = _pose_error(ctx, q_start, T_start)
         if dp > START_TOLERANCE or (not ctx.position_only and dr > START_TOLERANCE):
             raise InvalidInput(
-                f"q0 places {frame!r} {dp:.3g} m"
+                f"q0 places {quote(frame)} {dp:.3g} m"
                 + ("" if ctx.position_only else f" and {dr:.3g} rad")
                 + " from the path's start pose (tolerance 1e-6)"
             )
@@ -919,6 +958,7 @@ def cartesian_trajectory(
         splittable = [i for i in bad_segments if prefix[i].level < max_refine]
         if not splittable:
             break
+        _check_knots(robot, len(knots_) + len(splittable), f"after refining {max_refine} times")
         inserted: list[tuple[int, _Knot]] = []
         for i in splittable:
             sm = float(mid[i])
@@ -1278,8 +1318,8 @@ def line_trajectory(
     from ..kinematics import fk
 
     try:
-        start_array = np.asarray(start, dtype=float)
-    except (TypeError, ValueError):
+        start_array = real_array(start, "start", finite=False)
+    except InvalidInput:
         raise InvalidInput("start must be a 4×4 pose or a configuration of numbers") from None
     if start_array.shape == (4, 4):
         T_start = start_array

@@ -32,13 +32,14 @@ from __future__ import annotations
 
 from typing import Any
 
-import numpy as np
 from numpy.typing import ArrayLike
 
 from ..errors import InvalidInput
-from .base import PiecewisePolynomial
+from ..safety import quote
+from ..validate import real_array
+from .base import PiecewisePolynomial, positive_duration
 from .blends import lspb, lspb_via
-from .polynomial import cubic_via, positive, quintic_via, waypoint_array
+from .polynomial import cubic_via, quintic_via, waypoint_array
 from .splines import bspline, cubic_spline, min_jerk_via, timed
 
 __all__ = ["GENERATOR_METHODS", "joint_trajectory"]
@@ -84,17 +85,20 @@ def joint_trajectory(
         InvalidInput: unknown method or option, bad waypoints, nothing to time the motion by,
             or a duration too short for the limits.
     """
-    if method not in GENERATOR_METHODS:
+    if not isinstance(method, str) or method not in GENERATOR_METHODS:
         raise InvalidInput(
-            f"unknown trajectory method {method!r}; choose one of {', '.join(GENERATOR_METHODS)}"
+            f"unknown trajectory method {quote(method)}; choose one of "
+            f"{', '.join(GENERATOR_METHODS)}"
         )
     unknown = sorted(set(options) - set(_OPTIONS[method]))
     if unknown:
         valid = ", ".join(_OPTIONS[method]) or "none"
-        raise InvalidInput(f"unknown option {unknown[0]!r} for method {method} (valid: {valid})")
+        raise InvalidInput(
+            f"unknown option {quote(unknown[0])} for method {method} (valid: {valid})"
+        )
     w = waypoint_array(waypoints)
     if duration is not None:
-        duration = positive(duration, "duration")
+        duration = positive_duration(duration)
     times = options.pop("times", None)
     if times is None and duration is None and vmax is None and amax is None:
         if not (method == "lspb" and options.get("durations") is not None):
@@ -126,12 +130,12 @@ def joint_trajectory(
             if durations is not None:
                 if duration is not None:
                     raise InvalidInput("give durations or duration, not both")
-                values = np.asarray(durations, dtype=float).reshape(-1)
+                values = real_array(durations, "durations", finite=False).reshape(-1)
                 if values.size != 1:
                     raise InvalidInput(
                         f"durations has {values.size} values, expected 1 (one per segment)"
                     )
-                duration = positive(values[0], "durations[0]")
+                duration = positive_duration(values[0], "durations[0]")
             traj = lspb(
                 w[0],
                 w[1],

@@ -80,8 +80,10 @@ from numpy.typing import ArrayLike
 from scipy.interpolate import BSpline
 
 from ..errors import InvalidInput
+from ..safety import quote, require_count, require_memory
 from ..spatial import FloatArray
-from .base import LimitCheck, Limits, PiecewisePolynomial
+from ..validate import choice, integer, number, real_array
+from .base import LimitCheck, Limits, PiecewisePolynomial, positive_duration
 
 if TYPE_CHECKING:  # pragma: no cover
     from ..robot import Robot
@@ -147,7 +149,9 @@ class SplineOptimization:
         compute_time: Wall-clock time of the whole call [s].
         build_time: Of which building the NLP [s] (0 when it came from the cache).
         solve_time: Of which IPOPT [s].
-        cold: Whether the NLP was built by this call.
+        cold: Whether the NLP was built by this call (not from the cache). These four
+            describe the run, not the result: :meth:`timings`, in :meth:`to_dict` only when
+            asked for.
         initial_duration: Duration of the feasible initial guess [s].
         limit_check: The dense-sample check of the result.
         waypoint_error: Largest distance between the trajectory and a waypoint [rad] / [m].
@@ -179,9 +183,25 @@ class SplineOptimization:
     knots: FloatArray
     details: dict[str, Any] = field(default_factory=dict)
 
-    def to_dict(self) -> dict[str, Any]:
-        """Plain values, ready for JSON (the trajectory as its knots and control points)."""
+    def timings(self) -> dict[str, Any]:
+        """How the run went, which differs between identical calls: wall-clock seconds
+        (``compute_time``, ``build_time``, ``solve_time``) and ``cold`` (the NLP was built,
+        not taken from the cache)."""
         return {
+            "compute_time": float(self.compute_time),
+            "build_time": float(self.build_time),
+            "solve_time": float(self.solve_time),
+            "cold": bool(self.cold),
+        }
+
+    def to_dict(self, timings: bool = False) -> dict[str, Any]:
+        """Plain values, ready for JSON (the trajectory as its knots and control points).
+
+        Args:
+            timings: Add ``"timings"`` (:meth:`timings`). Off, the same inputs give the same
+                dict.
+        """
+        out = {
             "success": self.success,
             "reason": self.reason,
             "duration": self.duration,
@@ -190,10 +210,6 @@ class SplineOptimization:
             "objective_value": self.objective_value,
             "status": self.status,
             "iterations": self.iterations,
-            "compute_time": self.compute_time,
-            "build_time": self.build_time,
-            "solve_time": self.solve_time,
-            "cold": self.cold,
             "initial_duration": self.initial_duration,
             "limit_check": self.limit_check.to_dict(),
             "waypoint_error": self.waypoint_error,
@@ -201,6 +217,9 @@ class SplineOptimization:
             "control_points": self.control_points.tolist(),
             "knots": self.knots.tolist(),
         }
+        if timings:
+            out["timings"] = self.timings()
+        return out
 
 
 # ---------------------------------------------------------------------- B-spline algebra
@@ -353,6 +372,40 @@ class _Structure:
 _CACHE: dict[tuple, _Structure] = {}
 _CACHE_LOCK = threading.Lock()
 _CACHE_SIZE = 32
+#: NLPs estimated (:func:`nlp_bytes`) above this are solved but not kept in a cache.
+CACHE_BYTES = 256 * 2**20
+_KEY = "manip.trajectory.optimize"
+
+#: Bytes of the NLP per control-point coordinate (n × dof: CasADi's expressions, IPOPT's
+#: Jacobian and Hessian; measured 24–30 KB for the Panda at 365–1805 control points), per
+#: torque collocation point and joint (RNEA expressions; ≈ 30 KB per point for the PUMA 560)
+#: and per entry of the dense n × n operators (7 of them, 8 bytes each).
+NLP_BYTES = 32 * 1024
+TORQUE_POINT_BYTES = 6 * 1024
+DENSE_BYTES = 7 * 8
+
+
+def nlp_bytes(n: int, dof: int, torque_points: int) -> float:
+    """Bytes an :func:`optimize_spline` NLP with ``n`` control points per joint and
+    ``torque_points`` collocation points takes (see :data:`NLP_BYTES`)."""
+    n, dof = float(n), float(dof)
+    return NLP_BYTES * n * dof + TORQUE_POINT_BYTES * dof * torque_points + DENSE_BYTES * n * n
+
+
+def _check_nlp(n: int, dof: int, M: int, torque_points: int, ipopt: dict[str, Any]) -> float:
+    """Refuse an NLP over the memory limit, or whose constraint evaluations (rows × IPOPT's
+    ``max_iter``) exceed the sample limit; returns its bytes."""
+    need = nlp_bytes(n, dof, torque_points)
+    what = (
+        f"a spline NLP of {n:,} control points × {dof} joints"
+        + (f" with {torque_points:,} torque points" if torque_points else "")
+    )
+    rows = dof * (M - 2 + 3 * n + torque_points)
+    iterations = ipopt.get("max_iter", IPOPT_OPTIONS["max_iter"])
+    iterations = iterations if isinstance(iterations, (int, float)) else 1
+    require_count(float(rows) * iterations, f"constraint evaluations ({what})")
+    require_memory(need, what)
+    return need
 
 
 def _nonzero_rows(name: str, n: int) -> np.ndarray:
@@ -521,9 +574,12 @@ def _build(
     )
 
 
-def _structure(key: tuple, robot: Robot | None, build: Any) -> tuple[_Structure, bool]:
+def _structure(
+    key: tuple, robot: Robot | None, build: Any, nbytes: float
+) -> tuple[_Structure, bool]:
     """The cached structure for ``key`` (in ``robot.cache`` when it holds a robot's dynamics),
-    or a new one; ``(structure, built now)``."""
+    or a new one; ``(structure, built now)``. A store keeps at most :data:`_CACHE_SIZE` of
+    this module's structures (the oldest goes first), none above :data:`CACHE_BYTES`."""
     store = robot.cache if robot is not None else _CACHE
     lock = _CACHE_LOCK
     with lock:
@@ -531,9 +587,12 @@ def _structure(key: tuple, robot: Robot | None, build: Any) -> tuple[_Structure,
         if isinstance(found, _Structure):
             return found, False
     built = build()
+    if nbytes > CACHE_BYTES:
+        return built, True
     with lock:
-        if store is _CACHE and len(_CACHE) >= _CACHE_SIZE:
-            _CACHE.pop(next(iter(_CACHE)))
+        ours = [k for k in store if isinstance(k, tuple) and k[:1] == (_KEY,)]
+        if len(ours) >= _CACHE_SIZE:
+            store.pop(ours[0])
         store[key] = built
     return built, True
 
@@ -549,8 +608,8 @@ def _fractions(W: FloatArray, times: Any) -> tuple[FloatArray, str]:
     if isinstance(times, str):
         if times not in WAYPOINT_TIMES:
             raise InvalidInput(
-                f"unknown waypoint times {times!r} (valid: {', '.join(WAYPOINT_TIMES)}, or the "
-                "times as numbers)"
+                f"unknown waypoint times {quote(times)} (valid: {', '.join(WAYPOINT_TIMES)}, or "
+                "the times as numbers)"
             )
         if times == "uniform":
             return np.linspace(0.0, 1.0, M), times
@@ -561,11 +620,13 @@ def _fractions(W: FloatArray, times: Any) -> tuple[FloatArray, str]:
         u = np.concatenate([[0.0], np.cumsum(chord)])
         return u / u[-1], times
     try:
-        t = np.asarray(times, dtype=float).reshape(-1)
-    except (TypeError, ValueError):
-        raise InvalidInput(f"times must be a mode name or {M} numbers, got {times!r}") from None
+        t = real_array(times, "times", finite=False).reshape(-1)
+    except InvalidInput:
+        raise InvalidInput(
+            f"times must be a mode name or {M} numbers, got {quote(times)}"
+        ) from None
     if t.size != M or not np.all(np.isfinite(t)) or np.any(np.diff(t) <= 0):
-        raise InvalidInput(f"times must be {M} increasing finite numbers [s], got {times!r}")
+        raise InvalidInput(f"times must be {M} increasing finite numbers [s], got {quote(times)}")
     return (t - t[0]) / (t[-1] - t[0]), "given"
 
 
@@ -679,53 +740,17 @@ def optimize_spline(
             duration).
     """
     started = time.perf_counter()
-    from ..robot import Robot as _Robot
-
-    if isinstance(robot_or_dof, _Robot):
-        if robot is not None and robot is not robot_or_dof:
-            raise InvalidInput("give the robot once (robot_or_dof or robot=)")
-        robot = robot_or_dof
-        dof = robot.nv
-    elif isinstance(robot_or_dof, (int, np.integer)) and not isinstance(robot_or_dof, bool):
-        dof = int(robot_or_dof)
-        if robot is not None and robot.nv != dof:
-            raise InvalidInput(f"{robot.name} has {robot.nv} joints, not {dof}")
-    else:
-        raise InvalidInput(f"robot_or_dof must be a Robot or a joint count, got {robot_or_dof!r}")
+    robot, dof = _robot_and_dof(robot_or_dof, robot)
     if not isinstance(limits, Limits):
         raise InvalidInput(f"limits must be a Limits, got {type(limits).__name__}")
     if limits.dof != dof:
         raise InvalidInput(f"limits are for {limits.dof} joints, expected {dof}")
-    try:
-        W = np.asarray(waypoints, dtype=float)
-    except (TypeError, ValueError):
-        raise InvalidInput("waypoints must be an (M, dof) array of numbers") from None
-    if W.ndim != 2 or W.shape[0] < 2 or W.shape[1] != dof:
-        raise InvalidInput(f"waypoints must have shape (M ≥ 2, {dof}), got {W.shape}")
-    if not np.all(np.isfinite(W)):
-        raise InvalidInput("waypoints contain NaN or inf")
-    outside = (W < limits.lower - 1e-12) | (W > limits.upper + 1e-12)
-    if np.any(outside):
-        k, j = (int(v[0]) for v in np.nonzero(outside))
-        from ..errors import JointLimitError
-
-        raise JointLimitError(
-            f"waypoint {k + 1} has joint {j + 1} at {W[k, j]:.6g}, outside its limits "
-            f"[{limits.lower[j]:.6g}, {limits.upper[j]:.6g}]"
-        )
-    if objective not in OBJECTIVES:
-        raise InvalidInput(f"unknown objective {objective!r} (valid: {', '.join(OBJECTIVES)})")
-    if isinstance(degree, bool) or degree not in (3, 4, 5):
-        raise InvalidInput(f"degree must be 3, 4 or 5, got {degree!r}")
-    if isinstance(segments, bool) or not isinstance(segments, (int, np.integer)) or segments < 1:
-        raise InvalidInput(f"segments must be an integer ≥ 1, got {segments!r}")
-    if isinstance(collocation, bool) or not isinstance(collocation, (int, np.integer)):
-        raise InvalidInput(f"collocation must be an integer ≥ 1, got {collocation!r}")
-    if collocation < 1:
-        raise InvalidInput(f"collocation must be an integer ≥ 1, got {collocation!r}")
+    W = _waypoints(waypoints, limits, dof)
+    choice(objective, "objective", OBJECTIVES)
+    p, segments, collocation, check_samples = _spline_settings(
+        degree, segments, collocation, check_samples
+    )
     M = W.shape[0]
-    p = int(degree)
-    segments = int(segments)
     n = segments * (M - 1) + p
     if n < 6 or n - 6 < M - 2:
         need = next(s for s in range(segments, 10 * M + 10) if s * (M - 1) + p - 6 >= max(M - 2, 0))
@@ -736,23 +761,8 @@ def optimize_spline(
     torque = robot is not None and bool(np.any(np.isfinite(limits.effort)))
     if objective == "effort" and robot is None:
         raise InvalidInput("objective 'effort' needs the robot (robot_or_dof or robot=)")
-    if duration is not None:
-        try:
-            duration = float(duration)
-        except (TypeError, ValueError):
-            raise InvalidInput(f"duration must be a number of seconds, got {duration!r}") from None
-        if not (math.isfinite(duration) and duration > 0):
-            raise InvalidInput(f"duration must be positive and finite, got {duration!r}")
-        if objective == "time":
-            raise InvalidInput("objective 'time' optimises the duration: do not give one")
-    weight = 0.0
-    if objective != "time" and duration is None:
-        if time_weight is None or not (math.isfinite(float(time_weight)) and time_weight > 0):
-            raise InvalidInput(
-                f"objective {objective!r} with a free duration needs time_weight > 0 (else the "
-                "slowest motion wins); or give the duration"
-            )
-        weight = float(time_weight)
+    duration, weight = _time_settings(objective, duration, time_weight)
+    solver_options = _ipopt_checked(solver_options)
     kinds = tuple(
         bool(np.any(np.isfinite(lim)))
         for lim in (limits.velocity, limits.acceleration, limits.jerk)
@@ -780,7 +790,7 @@ def optimize_spline(
             int(collocation),
         )
     key = (
-        "manip.trajectory.optimize",
+        _KEY,
         dof,
         M,
         p,
@@ -829,7 +839,9 @@ def optimize_spline(
             solver_options=solver_options,
             check_samples=check_samples,
         )
-    structure, cold = _structure(key, robot if dyn_key else None, build)
+    torque_points = segments * (M - 1) * int(collocation) if dynamics_model is not None else 0
+    need = _check_nlp(n, dof, M, torque_points, ipopt)
+    structure, cold = _structure(key, robot if dyn_key else None, build, need)
     result = _solve(
         structure,
         cold,
@@ -893,6 +905,96 @@ def optimize_spline(
                 result, reason=reason, compute_time=time.perf_counter() - started
             )
     return result
+
+
+def _robot_and_dof(robot_or_dof: Any, robot: Robot | None) -> tuple[Robot | None, int]:
+    """The robot (or ``None``) and the joint count of :func:`optimize_spline`'s first
+    arguments."""
+    from ..robot import Robot as _Robot
+
+    if isinstance(robot_or_dof, _Robot):
+        if robot is not None and robot is not robot_or_dof:
+            raise InvalidInput("give the robot once (robot_or_dof or robot=)")
+        return robot_or_dof, robot_or_dof.nv
+    if isinstance(robot_or_dof, (int, np.integer)) and not isinstance(robot_or_dof, bool):
+        dof = integer(robot_or_dof, "robot_or_dof (joint count)")
+        if robot is not None and robot.nv != dof:
+            raise InvalidInput(f"{robot.name} has {robot.nv} joints, not {dof}")
+        return robot, dof
+    raise InvalidInput(f"robot_or_dof must be a Robot or a joint count, got {quote(robot_or_dof)}")
+
+
+def _waypoints(waypoints: ArrayLike, limits: Limits, dof: int) -> FloatArray:
+    """The waypoints as ``(M ≥ 2, dof)`` inside the position limits."""
+    try:
+        W = real_array(waypoints, "waypoints", finite=False)
+    except InvalidInput:
+        raise InvalidInput("waypoints must be an (M, dof) array of real numbers") from None
+    if W.ndim != 2 or W.shape[0] < 2 or W.shape[1] != dof:
+        raise InvalidInput(f"waypoints must have shape (M ≥ 2, {dof}), got {W.shape}")
+    if not np.all(np.isfinite(W)):
+        raise InvalidInput("waypoints contain NaN or inf")
+    outside = (W < limits.lower - 1e-12) | (W > limits.upper + 1e-12)
+    if np.any(outside):
+        k, j = (int(v[0]) for v in np.nonzero(outside))
+        from ..errors import JointLimitError
+
+        raise JointLimitError(
+            f"waypoint {k + 1} has joint {j + 1} at {W[k, j]:.6g}, outside its limits "
+            f"[{limits.lower[j]:.6g}, {limits.upper[j]:.6g}]"
+        )
+    return W
+
+
+def _spline_settings(
+    degree: Any, segments: Any, collocation: Any, check_samples: Any
+) -> tuple[int, int, int, int]:
+    """``(degree, segments, collocation, check_samples)`` as checked integers."""
+    if isinstance(degree, (bool, np.bool_)) or not isinstance(degree, (int, np.integer, float)):
+        raise InvalidInput(f"degree must be 3, 4 or 5, got {quote(degree)}")
+    if degree not in (3, 4, 5):
+        raise InvalidInput(f"degree must be 3, 4 or 5, got {quote(degree)}")
+    counts = []
+    for value, what, minimum in (
+        (segments, "segments", 1),
+        (collocation, "collocation", 1),
+        (check_samples, "check_samples", 2),
+    ):
+        try:
+            counts.append(integer(value, what, minimum=minimum))
+        except InvalidInput:
+            raise InvalidInput(
+                f"{what} must be an integer ≥ {minimum}, got {quote(value)}"
+            ) from None
+    return int(degree), counts[0], counts[1], counts[2]
+
+
+def _time_settings(objective: str, duration: Any, time_weight: Any) -> tuple[float | None, float]:
+    """``(duration or None, time weight)`` for the objective."""
+    if duration is not None:
+        duration = positive_duration(duration)
+        if objective == "time":
+            raise InvalidInput("objective 'time' optimises the duration: do not give one")
+    if objective == "time" or duration is not None:
+        return duration, 0.0
+    try:
+        return None, number(time_weight, "time_weight", minimum=0.0, strict=True)
+    except InvalidInput:
+        raise InvalidInput(
+            f"objective {quote(objective)} with a free duration needs time_weight > 0 (else "
+            "the slowest motion wins); or give the duration"
+        ) from None
+
+
+def _ipopt_checked(solver_options: Any) -> dict[str, Any] | None:
+    """``solver_options`` when it is ``None`` or a dict with string keys."""
+    if solver_options is None:
+        return None
+    if not isinstance(solver_options, dict) or not all(isinstance(k, str) for k in solver_options):
+        raise InvalidInput(
+            f"solver_options must be a dict of IPOPT option names, got {quote(solver_options)}"
+        )
+    return solver_options
 
 
 def _solve(

@@ -11,6 +11,11 @@ joint (SI units: rad, rad/s, rad/s², N·m; metres and newtons for prismatic joi
 one row per time and the columns ``t``, ``q[<joint>]``…, ``qd[<joint>]``…, ``qdd[<joint>]``…,
 ``tau[<joint>]``…. The figure has one row per joint and four columns (position, velocity,
 acceleration, torque), the regions beyond each limit shaded.
+
+Identical inputs give identical files: wall-clock timings are left out unless asked for
+(``trajectory_record(..., timings=True)``), and then they all sit in one ``"timings"`` field.
+The sampling, the text and the figure are sized before they are made and refused over the
+limits of :mod:`manip.safety.budget`.
 """
 
 from __future__ import annotations
@@ -19,6 +24,7 @@ import csv
 import io
 import json
 import math
+import time
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -26,8 +32,10 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from ..errors import InvalidInput
+from ..safety import require_memory
 from ..spatial import FloatArray
-from .base import Limits, Trajectory
+from ..validate import require_json
+from .base import Limits, Trajectory, finite_count
 
 if TYPE_CHECKING:  # pragma: no cover
     from ..robot import Robot
@@ -50,6 +58,16 @@ _QUANTITIES = (
     ("qdd", "acceleration", "rad/s²", "m/s²"),
     ("tau", "torque", "N·m", "N"),
 )
+
+#: Samples per second of trajectory when :func:`trajectory_record` is given neither ``dt`` nor
+#: ``n`` (at least :data:`MIN_SAMPLES`).
+DEFAULT_RATE = 100.0
+MIN_SAMPLES = 201
+#: Bytes per number at the peak of :meth:`TrajectoryRecord.csv_text` (measured: 35) and per
+#: plotted point of :func:`trajectory_figure` written as PNG (measured: ≈ 35 traced plus
+#: Agg's buffers).
+CSV_VALUE_BYTES = 40
+PNG_POINT_BYTES = 64
 
 
 @dataclass
@@ -87,6 +105,11 @@ class TrajectoryRecord:
         """Duration [s]."""
         return float(self.t[-1] - self.t[0]) if self.t.size else 0.0
 
+    @property
+    def values(self) -> int:
+        """Numbers in the sampled arrays (t, q, q̇, q̈, τ)."""
+        return int(self.t.size + self.q.size + self.qd.size + self.qdd.size + self.tau.size)
+
     def to_dict(self) -> dict[str, Any]:
         """The JSON layout of ``manip traj``."""
         return {
@@ -105,11 +128,25 @@ class TrajectoryRecord:
         }
 
     def json_text(self) -> str:
-        """JSON text (no NaN: a missing value is ``null``)."""
+        """JSON text (no NaN: a missing value is ``null``).
+
+        Raises:
+            ResourceLimitExceeded: its making (≈ 152 bytes per number) over the memory limit.
+        """
+        require_json(self.values, f"a trajectory record of {self.t.size:,} samples")
         return json.dumps(_clean(self.to_dict()), indent=1, allow_nan=False) + "\n"
 
     def csv_text(self) -> str:
-        """CSV text: one row per time."""
+        """CSV text: one row per time.
+
+        Raises:
+            ResourceLimitExceeded: its making (:data:`CSV_VALUE_BYTES` per number) over the
+                memory limit.
+        """
+        require_memory(
+            CSV_VALUE_BYTES * float(self.values),
+            f"the CSV of a trajectory record of {self.t.size:,} samples",
+        )
         buffer = io.StringIO()
         writer = csv.writer(buffer, lineterminator="\n")
         header = ["t"]
@@ -145,6 +182,7 @@ def trajectory_record(
     limits: Limits | None = None,
     payload: Any = None,
     extra: dict[str, Any] | None = None,
+    timings: bool = False,
 ) -> TrajectoryRecord:
     """Sample a trajectory of a robot and add its inverse-dynamics torques.
 
@@ -156,24 +194,42 @@ def trajectory_record(
         limits: Limits to record and check (default :meth:`Limits.from_robot`).
         payload: Payload at the tool (:class:`manip.dynamics.Payload`) for the torques.
         extra: More fields for the JSON.
+        timings: Record wall-clock timings, which differ between identical runs (off: the
+            same inputs give the same file). On, ``extra["timings"]`` holds ``record_s`` (the
+            seconds this call took) and, under their keys, the ``"timings"`` entries of the
+            dicts in ``extra`` (moved there, e.g. ``extra["cartesian"] =
+            result.to_dict(timings=True)`` gives ``timings["cartesian"]``).
 
     Returns:
         The record, with a ``limit_check`` entry in ``extra``.
+
+    Raises:
+        InvalidInput: not a trajectory of the robot's joints, a bad ``dt`` or ``n``.
+        ResourceLimitExceeded: more samples than the sample limit, or their arrays (the
+            trajectory's :meth:`~Trajectory.sample_bytes` plus 16 bytes per sample and joint
+            for the torques) over the memory limit; checked before sampling.
     """
     from .. import dynamics
 
+    started = time.perf_counter()
+    if not isinstance(trajectory, Trajectory):
+        raise InvalidInput(f"trajectory must be a Trajectory, got {type(trajectory).__name__}")
     if trajectory.dof != robot.nv:
         raise InvalidInput(
             f"the trajectory has {trajectory.dof} joints, {robot.name} has {robot.nv}"
         )
     if dt is None and n is None:
-        n = max(201, int(math.ceil(trajectory.duration / 0.01)) + 1)
+        n = max(MIN_SAMPLES, math.ceil(finite_count(trajectory.duration * DEFAULT_RATE)) + 1)
+    count = trajectory.sample_count(dt, n=n)
+    trajectory.check_sampling(count, trajectory.sample_bytes(count) + 16.0 * count * robot.nv)
     sample = trajectory.sample(dt=dt, n=n)
     tau = dynamics.inverse_dynamics(robot, sample.q, sample.qd, sample.qdd, payload=payload)
     limits = limits if limits is not None else Limits.from_robot(robot)
     check = trajectory.check_limits(limits, robot=robot, payload=payload)
     fields = {"limit_check": check.to_dict()}
     fields.update(extra or {})
+    if timings:
+        fields["timings"] = _gathered_timings(fields, time.perf_counter() - started)
     return TrajectoryRecord(
         robot=robot.name,
         method=trajectory.method,
@@ -187,6 +243,18 @@ def trajectory_record(
         limits=limits,
         extra=fields,
     )
+
+
+def _gathered_timings(fields: dict[str, Any], seconds: float) -> dict[str, Any]:
+    """The one ``"timings"`` field: this record's ``record_s`` and the ``"timings"`` entries of
+    the dicts in ``fields``, which are replaced by copies without them."""
+    out: dict[str, Any] = {}
+    for key, value in list(fields.items()):
+        if isinstance(value, dict) and isinstance(value.get("timings"), dict):
+            out[key] = value["timings"]
+            fields[key] = {k: v for k, v in value.items() if k != "timings"}
+    out["record_s"] = seconds
+    return out
 
 
 def record_from_dict(data: dict[str, Any]) -> TrajectoryRecord:
@@ -326,11 +394,19 @@ def write_trajectory(record: TrajectoryRecord, path: str | Path) -> Path:
 
     Raises:
         InvalidInput: another suffix.
+        ResourceLimitExceeded: the text or figure (≈ 152 bytes per number for JSON,
+            :data:`CSV_VALUE_BYTES` for CSV, :data:`PNG_POINT_BYTES` per plotted point) over
+            the memory limit; nothing is written then.
     """
     from ..plots import png_bytes
 
     path = Path(path)
     suffix = path.suffix.lower()
+    if suffix == ".png":
+        points = float(record.q.size + record.qd.size + record.qdd.size + record.tau.size)
+        require_memory(
+            PNG_POINT_BYTES * points, f"a figure of a trajectory of {record.t.size:,} samples"
+        )
     if suffix == ".json":
         path.write_text(record.json_text(), encoding="utf-8")
     elif suffix == ".csv":

@@ -41,7 +41,9 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..errors import InvalidInput
+from ..safety import quote
 from ..spatial import FloatArray, check_transform
+from ..validate import choice, number, real_array
 
 __all__ = [
     "CartesianPath",
@@ -68,7 +70,9 @@ def exp3_batch(w: ArrayLike) -> FloatArray:
     Rodrigues' formula with ``sin θ / θ`` and ``(1 − cos θ) / θ² = ½ (sin(θ/2) / (θ/2))²``
     written through ``numpy.sinc``, accurate to rounding at every angle (no branch at 0).
     """
-    w = np.atleast_2d(np.asarray(w, dtype=float))
+    w = np.atleast_2d(real_array(w, "w (rotation vectors)"))
+    if w.ndim != 2 or w.shape[1] != 3:
+        raise InvalidInput(f"w must have shape (N, 3), got {w.shape}")
     theta = np.linalg.norm(w, axis=1)
     a = np.sinc(theta / np.pi)
     b = 0.5 * np.sinc(theta / (2.0 * np.pi)) ** 2
@@ -89,7 +93,7 @@ def log3(R: ArrayLike) -> FloatArray:
     """Rotation vector ``θ k`` of one rotation, ``θ ∈ [0, π]`` [rad] (``pin.log3``)."""
     import pinocchio as pin
 
-    return np.array(pin.log3(np.asarray(R, dtype=float)), dtype=float)
+    return np.array(pin.log3(real_array(R, "R", (3, 3))), dtype=float)
 
 
 def rotation_angles(Ra: ArrayLike, Rb: ArrayLike) -> FloatArray:
@@ -97,17 +101,26 @@ def rotation_angles(Ra: ArrayLike, Rb: ArrayLike) -> FloatArray:
 
     ``θ = atan2(‖w‖, tr − 1)`` with ``w`` the antisymmetric part (as :mod:`manip.ik.kernel`).
     """
-    Ra = np.asarray(Ra, dtype=float).reshape(-1, 3, 3)
-    Rb = np.asarray(Rb, dtype=float).reshape(-1, 3, 3)
+    Ra, Rb = (_rotations(R, name) for R, name in ((Ra, "Ra"), (Rb, "Rb")))
+    if Ra.shape != Rb.shape and 1 not in (len(Ra), len(Rb)):
+        raise InvalidInput(f"Ra and Rb must hold as many rotations, got {Ra.shape}, {Rb.shape}")
     E = np.swapaxes(Ra, 1, 2) @ Rb
     w = np.stack([E[:, 2, 1] - E[:, 1, 2], E[:, 0, 2] - E[:, 2, 0], E[:, 1, 0] - E[:, 0, 1]], 1)
     return np.arctan2(np.linalg.norm(w, axis=1), np.trace(E, axis1=1, axis2=2) - 1.0)
 
 
+def _rotations(R: ArrayLike, what: str) -> FloatArray:
+    """A stack of 3×3 matrices ``(N, 3, 3)`` from one or many."""
+    arr = real_array(R, what, finite=False)
+    if arr.size == 0 or arr.size % 9 or arr.shape[-2:] != (3, 3):
+        raise InvalidInput(f"{what} must be 3×3 rotation(s), got shape {arr.shape}")
+    return arr.reshape(-1, 3, 3)
+
+
 def _unit(v: ArrayLike, what: str) -> FloatArray:
-    v = np.asarray(v, dtype=float).reshape(-1)
+    v = real_array(v, what, finite=False).reshape(-1)
     if v.shape != (3,) or not np.all(np.isfinite(v)):
-        raise InvalidInput(f"{what} must be a finite 3-vector, got {np.asarray(v).tolist()}")
+        raise InvalidInput(f"{what} must be a finite 3-vector, got {quote(v.tolist())}")
     n = float(np.linalg.norm(v))
     if n < 1e-12:
         raise InvalidInput(f"{what} must be non-zero")
@@ -115,14 +128,14 @@ def _unit(v: ArrayLike, what: str) -> FloatArray:
 
 
 def _point(p: ArrayLike, what: str) -> FloatArray:
-    p = np.asarray(p, dtype=float).reshape(-1)
+    p = real_array(p, what, finite=False).reshape(-1)
     if p.shape != (3,) or not np.all(np.isfinite(p)):
-        raise InvalidInput(f"{what} must be a finite 3-vector [m], got {np.asarray(p).tolist()}")
+        raise InvalidInput(f"{what} must be a finite 3-vector [m], got {quote(p.tolist())}")
     return p
 
 
 def _pose(T: ArrayLike, what: str) -> FloatArray:
-    return check_transform(T, name=what).copy()
+    return check_transform(real_array(T, what, finite=False), name=what).copy()
 
 
 # ---------------------------------------------------------------------- position parts
@@ -365,7 +378,7 @@ class CartesianPath(ABC):
     # ------------------------------------------------------------------ evaluation
     def _parameter(self, s: ArrayLike) -> tuple[FloatArray, bool]:
         scalar = np.ndim(s) == 0
-        s = np.atleast_1d(np.asarray(s, dtype=float)).reshape(-1)
+        s = np.atleast_1d(real_array(s, "path parameter s", finite=False)).reshape(-1)
         if not np.all(np.isfinite(s)):
             raise InvalidInput("path parameter s contains NaN or inf")
         span = 1e-12 * max(1.0, self.length)
@@ -383,7 +396,7 @@ class CartesianPath(ABC):
         elif side == "left":
             k = np.searchsorted(starts, s, side="left") - 1
         else:
-            raise InvalidInput(f"side must be 'left' or 'right', got {side!r}")
+            raise InvalidInput(f"side must be 'left' or 'right', got {quote(side)}")
         return np.clip(k, 0, len(self._pieces) - 1)
 
     def _evaluate(self, s: ArrayLike, order: int, side: str) -> tuple[FloatArray, ...]:
@@ -432,8 +445,10 @@ class CartesianPath(ABC):
 
     def distance(self, points: ArrayLike) -> FloatArray:
         """Distance [m] of points (N, 3) (or one 3-vector) from the origin's path."""
-        pts = np.asarray(points, dtype=float)
+        pts = real_array(points, "points")
         one = pts.ndim == 1
+        if pts.shape[-1:] != (3,) or pts.ndim > 2:
+            raise InvalidInput(f"points must have shape (N, 3) or (3,), got {pts.shape}")
         pts = pts.reshape(-1, 3)
         d = np.min([piece.position.distance(pts) for piece in self._pieces], axis=0)
         return d[0] if one else d
@@ -534,11 +549,8 @@ class ArcPath(CartesianPath):
         T0 = _pose(T_start, "T_start")
         c = _point(centre, "centre")
         n = _unit(axis, "axis")
-        try:
-            angle = float(angle)
-        except (TypeError, ValueError):
-            raise InvalidInput(f"angle must be a number [rad], got {angle!r}") from None
-        if not (math.isfinite(angle) and 0.0 < abs(angle) <= 2.0 * math.pi + 1e-12):
+        angle = number(angle, "angle [rad]")
+        if not 0.0 < abs(angle) <= 2.0 * math.pi + 1e-12:
             raise InvalidInput(f"angle must satisfy 0 < |angle| <= 2π rad, got {angle!r}")
         if angle < 0:
             n, angle = -n, -angle
@@ -548,10 +560,7 @@ class ArcPath(CartesianPath):
         radius = float(np.linalg.norm(radial))
         if radius < 1e-9:
             raise InvalidInput("the start position lies on the arc's axis (radius 0)")
-        if orientation not in ORIENTATION_MODES:
-            raise InvalidInput(
-                f"unknown orientation mode {orientation!r} (valid: {', '.join(ORIENTATION_MODES)})"
-            )
+        choice(orientation, "orientation mode", ORIENTATION_MODES)
         arc = _Arc(c, n, radial, radius, min(angle, 2.0 * math.pi))
         length = arc.length
         R0 = T0[:3, :3]
@@ -559,13 +568,13 @@ class ArcPath(CartesianPath):
             if R_goal is None:
                 raise InvalidInput("orientation='slerp' needs R_goal (the goal orientation)")
             T_goal = np.eye(4)
-            T_goal[:3, :3] = np.asarray(R_goal, dtype=float)
+            T_goal[:3, :3] = real_array(R_goal, "R_goal", (3, 3), finite=False)
             R1 = _pose(T_goal, "R_goal")[:3, :3]
             rotation: _Rotation = _Slerp(R0, log3(R0.T @ R1) / length)
         else:
             if R_goal is not None:
                 raise InvalidInput(
-                    f"R_goal is only used with orientation='slerp', not {orientation!r}"
+                    f"R_goal is only used with orientation='slerp', not {quote(orientation)}"
                 )
             rotation = (
                 _Follow(R0, n, radius) if orientation == "follow" else _Slerp(R0, np.zeros(3))
@@ -659,13 +668,21 @@ class ViaPosePath(CartesianPath):
     def __init__(
         self, poses: Sequence[ArrayLike] | ArrayLike, blend_radius: float | ArrayLike
     ) -> None:
-        Ts = [_pose(T, f"poses[{i}]") for i, T in enumerate(np.asarray(poses, dtype=float))]
+        stack = real_array(poses, "poses", finite=False)
+        if stack.ndim != 3 or stack.shape[1:] != (4, 4):
+            raise InvalidInput(f"poses must have shape (N, 4, 4), got {stack.shape}")
+        Ts = [_pose(T, f"poses[{i}]") for i, T in enumerate(stack)]
         n = len(Ts)
         if n < 2:
             raise InvalidInput(f"a via-pose path needs at least 2 poses, got {n}")
-        radii = np.broadcast_to(np.asarray(blend_radius, dtype=float), (max(n - 2, 0),))
+        radii = real_array(blend_radius, "blend_radius", finite=False).reshape(-1)
+        if radii.size not in (1, max(n - 2, 0)) and n > 2:
+            raise InvalidInput(
+                f"blend_radius must be one value or {n - 2} (one per via), got {radii.size}"
+            )
+        radii = np.broadcast_to(radii if radii.size else np.ones(1), (max(n - 2, 0),))
         if radii.size and (not np.all(np.isfinite(radii)) or np.any(radii <= 0)):
-            raise InvalidInput(f"blend_radius must be positive [m], got {blend_radius!r}")
+            raise InvalidInput(f"blend_radius must be positive [m], got {quote(blend_radius)}")
         P = np.array([T[:3, 3] for T in Ts])
         R = [T[:3, :3] for T in Ts]
         seg = np.diff(P, axis=0)

@@ -33,8 +33,10 @@ from scipy.interpolate import PPoly
 from scipy.linalg import solve_banded
 
 from ..errors import InvalidInput
+from ..safety import quote
 from ..spatial import FloatArray
-from .base import PiecewisePolynomial, positive
+from ..validate import real_array
+from .base import MAX_DURATION, PiecewisePolynomial, positive_duration
 
 __all__ = [
     "cubic",
@@ -53,6 +55,16 @@ __all__ = [
 #: Relative tolerance on "duration too short for the limits" (a duration met to rounding is met).
 DURATION_SLACK = 1e-9
 
+def check_long(duration: float, why: str) -> float:
+    """``duration`` [s] when at most :data:`MAX_DURATION`, else :class:`InvalidInput` naming
+    ``why`` (the limits that made it)."""
+    if not duration <= MAX_DURATION:
+        raise InvalidInput(
+            f"{why} make the motion last {duration:.3g} s, more than {MAX_DURATION:g} s: give "
+            "larger limits or a duration"
+        )
+    return duration
+
 #: Peak speed and acceleration of the rest-to-rest cubic over ``Δq / T`` and ``Δq / T²``.
 CUBIC_PEAKS = (1.5, 6.0)
 #: Peak speed and acceleration of the rest-to-rest quintic (min-jerk): 15/8 and 10/√3.
@@ -63,9 +75,9 @@ QUINTIC_PEAKS = (1.875, 10.0 / math.sqrt(3.0))
 def joint_vector(value: ArrayLike, what: str, dof: int | None = None) -> FloatArray:
     """A joint vector as a 1-D float array, checked finite (a scalar broadcasts to ``dof``)."""
     try:
-        x = np.asarray(value, dtype=float)
+        x = real_array(value, what, finite=False)
     except (TypeError, ValueError):
-        raise InvalidInput(f"{what} must be numbers, got {value!r}") from None
+        raise InvalidInput(f"{what} must be numbers (real), got {quote(value)}") from None
     if x.ndim == 0:
         x = x.reshape(1) if dof is None else np.full(dof, float(x))
     if x.ndim != 1:
@@ -82,7 +94,7 @@ def joint_vector(value: ArrayLike, what: str, dof: int | None = None) -> FloatAr
 def waypoint_array(waypoints: ArrayLike, what: str = "waypoints") -> FloatArray:
     """Waypoints as a (K, dof) float array with K ≥ 2, checked finite."""
     try:
-        w = np.asarray(waypoints, dtype=float)
+        w = real_array(waypoints, what, finite=False)
     except (TypeError, ValueError):
         raise InvalidInput(f"{what} must be numbers of shape (K, dof)") from None
     if w.ndim == 1:
@@ -99,9 +111,9 @@ def waypoint_array(waypoints: ArrayLike, what: str = "waypoints") -> FloatArray:
 def knot_times(times: ArrayLike, count: int, what: str = "times") -> FloatArray:
     """Knot times as a (count,) float array starting at 0 and strictly increasing [s]."""
     try:
-        t = np.asarray(times, dtype=float).reshape(-1)
+        t = real_array(times, what, finite=False).reshape(-1)
     except (TypeError, ValueError):
-        raise InvalidInput(f"{what} must be numbers [s], got {times!r}") from None
+        raise InvalidInput(f"{what} must be numbers [s], got {quote(times)}") from None
     if t.size != count:
         raise InvalidInput(f"{what} has {t.size} values, expected {count} (one per waypoint)")
     if not np.all(np.isfinite(t)):
@@ -132,9 +144,9 @@ def limit_vector(
             raise InvalidInput(f"{what} is required")
         return np.full(dof, np.inf)
     try:
-        x = np.asarray(value, dtype=float)
+        x = real_array(value, what, finite=False)
     except (TypeError, ValueError):
-        raise InvalidInput(f"{what} must be positive numbers, got {value!r}") from None
+        raise InvalidInput(f"{what} must be positive numbers, got {quote(value)}") from None
     if x.ndim == 0:
         x = np.full(dof, float(x))
     if x.shape != (dof,):
@@ -142,9 +154,9 @@ def limit_vector(
             f"{what} must be a scalar or {dof} values (one per joint), got {x.shape}"
         )
     if np.any(np.isnan(x)) or np.any(x <= 0):
-        raise InvalidInput(f"{what} must be positive, got {value!r}")
+        raise InvalidInput(f"{what} must be positive, got {quote(value)}")
     if finite and not np.all(np.isfinite(x)):
-        raise InvalidInput(f"{what} must be finite, got {value!r}")
+        raise InvalidInput(f"{what} must be finite, got {quote(value)}")
     return x
 
 
@@ -186,7 +198,7 @@ def cubic(
         One cubic segment, ``method="cubic"``.
     """
     a, b = _pair(q0, q1)
-    T = positive(duration, "duration")
+    T = positive_duration(duration)
     va, vb = joint_vector(v0, "v0", a.size), joint_vector(v1, "v1", a.size)
     return PiecewisePolynomial.from_hermite([0.0, T], [a, b], [va, vb], method="cubic")
 
@@ -218,7 +230,7 @@ def quintic(
         One quintic segment, ``method="quintic"``.
     """
     a, b = _pair(q0, q1)
-    T = positive(duration, "duration")
+    T = positive_duration(duration)
     n = a.size
     v = [joint_vector(v0, "v0", n), joint_vector(v1, "v1", n)]
     acc = [joint_vector(a0, "a0", n), joint_vector(a1, "a1", n)]
@@ -339,11 +351,11 @@ def _via_velocities(
             return continuous_velocities(w, t, v0=v0, v1=v1)
         raise InvalidInput(
             f"velocities must be {', '.join(repr(a) for a in allowed)} or a (K, dof) array, "
-            f"got {velocities!r}"
+            f"got {quote(velocities)}"
         )
     if v0 is not None or v1 is not None:
         raise InvalidInput("give v0/v1 or a full velocities array, not both")
-    v = np.asarray(velocities, dtype=float)
+    v = real_array(velocities, "velocities", finite=False)
     if v.ndim == 1 and w.shape[1] == 1:
         v = v[:, None]
     if v.shape != w.shape:
@@ -420,7 +432,7 @@ def quintic_via(
     if accelerations is None:
         a = np.zeros_like(w)
     else:
-        a = np.asarray(accelerations, dtype=float)
+        a = real_array(accelerations, "accelerations", finite=False)
         if a.ndim == 1 and w.shape[1] == 1:
             a = a[:, None]
         if a.shape != w.shape:
@@ -446,8 +458,8 @@ def peak_values(traj: PiecewisePolynomial, order: int) -> FloatArray:
     Returns:
         Shape (dof,) [rad/s^order] / [m/s^order].
     """
-    if order not in (0, 1, 2, 3):
-        raise InvalidInput(f"derivative order must be 0, 1, 2 or 3, got {order!r}")
+    if isinstance(order, bool) or order not in (0, 1, 2, 3):
+        raise InvalidInput(f"derivative order must be 0, 1, 2 or 3, got {quote(order)}")
     x = traj.ppoly.x
     c = traj.coefficients
     out = np.zeros(traj.dof)
@@ -502,6 +514,7 @@ def fit_to_limits(
     k = limit_factor(traj, vmax=vmax, amax=amax)
     if k == 0.0:
         raise InvalidInput("the trajectory does not move: give a duration instead of limits")
+    check_long(traj.duration * k, "vmax/amax")
     return traj.time_scaled(k)
 
 

@@ -34,16 +34,17 @@ from numpy.typing import ArrayLike
 from scipy.interpolate import CubicSpline, make_interp_spline
 
 from ..errors import InvalidInput
+from ..safety import quote
 from ..spatial import FloatArray
-from .base import PiecewisePolynomial
+from .base import PiecewisePolynomial, positive_duration
 from .blends import lspb_min_time
 from .polynomial import (
     check_duration,
+    check_long,
     fit_to_limits,
     joint_vector,
     knot_times,
     limit_vector,
-    positive,
     quintic,
     waypoint_array,
 )
@@ -110,7 +111,9 @@ def allocate_times(
             f"waypoints {k + 1} and {k + 2} are equal: give times for a segment that stays"
         )
     if duration is not None:
-        h = h * (positive(duration, "duration") / float(np.sum(h)))
+        h = h * (positive_duration(duration) / float(np.sum(h)))
+    else:
+        check_long(float(np.sum(h)), "vmax/amax")
     return np.concatenate([[0.0], np.cumsum(h)])
 
 
@@ -178,9 +181,9 @@ def cubic_spline(
     Returns:
         K − 1 cubic segments, ``method="spline"``.
     """
-    if boundary not in SPLINE_BOUNDARIES:
+    if not isinstance(boundary, str) or boundary not in SPLINE_BOUNDARIES:
         raise InvalidInput(
-            f"boundary must be one of {', '.join(SPLINE_BOUNDARIES)}, got {boundary!r}"
+            f"boundary must be one of {', '.join(SPLINE_BOUNDARIES)}, got {quote(boundary)}"
         )
     w = waypoint_array(waypoints)
 
@@ -235,8 +238,11 @@ def bspline(
     Returns:
         K − 1 polynomial segments of the degree, ``method="bspline"``.
     """
-    if isinstance(degree, bool) or degree not in BSPLINE_DEGREES:
-        raise InvalidInput(f"degree must be 3 or 5, got {degree!r}")
+    if not isinstance(degree, (int, np.integer)) or isinstance(degree, bool):
+        raise InvalidInput(f"degree must be 3 or 5, got {quote(degree)}")
+    if degree not in BSPLINE_DEGREES:
+        raise InvalidInput(f"degree must be 3 or 5, got {quote(degree)}")
+    degree = int(degree)
     w = waypoint_array(waypoints)
     zero = np.zeros(w.shape[1])
     ends = [zero] * ((degree - 1) // 2)

@@ -75,7 +75,10 @@ from numpy.typing import ArrayLike
 from scipy.interpolate import CubicSpline
 
 from ..errors import InvalidInput, ManipError
+from ..safety import first_line, quote, require_count, require_memory
+from ..safety.budget import format_count
 from ..spatial import FloatArray
+from ..validate import choice, flag, integer, number, real_array
 from .base import Limits, PiecewisePolynomial, TimeParameterized, Trajectory
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -139,7 +142,8 @@ class TimeOptimalResult:
             ``"velocity joint 1"``, ``"torque joint 2"``; ``"none"`` below 99.9 % of every
             limit).
         usage: Per interval, ``|value| / limit`` of that limit (1 when it is active).
-        compute_time: Wall-clock time of the computation [s].
+        compute_time: Wall-clock time of the computation [s] (in :meth:`to_dict` only when
+            asked for: it differs between identical runs).
         scheme: ``"interpolation"`` or ``"collocation"``.
         torque: Whether torque limits were part of the problem.
         backend: Which passes ran: ``"compiled"`` or ``"numpy"``.
@@ -177,15 +181,23 @@ class TimeOptimalResult:
         total = float(dt.sum())
         return {k: v / total for k, v in sorted(out.items(), key=lambda kv: -kv[1])}
 
-    def to_dict(self) -> dict[str, Any]:
-        """Plain values, ready for JSON."""
-        return {
+    def timings(self) -> dict[str, float]:
+        """Wall-clock seconds of the computation (``compute_time``)."""
+        return {"compute_time": float(self.compute_time)}
+
+    def to_dict(self, timings: bool = False) -> dict[str, Any]:
+        """Plain values, ready for JSON.
+
+        Args:
+            timings: Add ``"timings"`` (:meth:`timings`). Off, the same inputs give the same
+                dict.
+        """
+        out = {
             "duration": self.duration,
             "grid_size": self.grid_size,
             "scheme": self.scheme,
             "torque": self.torque,
             "slowdown": self.slowdown,
-            "compute_time": self.compute_time,
             "s": self.s.tolist(),
             "sd": self.sd.tolist(),
             "sdd": self.sdd.tolist(),
@@ -193,6 +205,9 @@ class TimeOptimalResult:
             "active": list(self.active),
             "active_fractions": self.active_fractions(),
         }
+        if timings:
+            out["timings"] = self.timings()
+        return out
 
 
 # ---------------------------------------------------------------------- path dynamics
@@ -225,9 +240,9 @@ def path_dynamics(
     """
     import pinocchio as pin
 
-    q = np.atleast_2d(np.asarray(q, dtype=float))
-    qs = np.atleast_2d(np.asarray(qs, dtype=float))
-    qss = np.atleast_2d(np.asarray(qss, dtype=float))
+    q = np.atleast_2d(real_array(q, "q"))
+    qs = np.atleast_2d(real_array(qs, "q' (qs)"))
+    qss = np.atleast_2d(real_array(qss, "q'' (qss)"))
     if q.shape[1] != robot.nv or qs.shape != q.shape or qss.shape != q.shape:
         raise InvalidInput(
             f"path dynamics need (n, {robot.nv}) arrays, got q {q.shape}, q' {qs.shape}, "
@@ -331,7 +346,9 @@ def _grid(path: Trajectory, grid: int | ArrayLike | None) -> tuple[FloatArray, F
     if grid is None or isinstance(grid, (int, np.integer)):
         n = DEFAULT_GRID if grid is None else int(grid)
         if isinstance(grid, bool) or n < 2:
-            raise InvalidInput(f"grid must be an integer ≥ 2 or an array of s values, got {grid!r}")
+            raise InvalidInput(
+                f"grid must be an integer ≥ 2 or an array of s values, got {quote(grid)}"
+            )
         knots = np.unique(np.clip(np.asarray(path.breakpoints(), dtype=float), 0.0, s_end))
         knots = np.union1d(knots, [0.0, s_end])
         lengths = np.diff(knots)
@@ -340,7 +357,7 @@ def _grid(path: Trajectory, grid: int | ArrayLike | None) -> tuple[FloatArray, F
         parts = [np.linspace(lo, hi, k + 1)[:-1] for lo, hi, k in zip(knots, knots[1:], counts)]
         s = np.concatenate([*parts, [s_end]])
     else:
-        s = np.asarray(grid, dtype=float).reshape(-1)
+        s = real_array(grid, "grid (s values)", finite=False).reshape(-1)
         if s.size < 3 or not np.all(np.isfinite(s)):
             raise InvalidInput("grid must have at least 3 finite s values")
         if np.any(np.diff(s) <= 0):
@@ -932,6 +949,37 @@ def _usage(
     return np.concatenate(cols, axis=1), labels
 
 
+def grid_bytes(intervals: float, dof: int, columns: int) -> float:
+    """Bytes of :func:`time_optimal` on ``intervals`` grid intervals with ``columns`` limit
+    columns per stage (acceleration and torque limits, twice for the interpolation scheme):
+    the larger of the passes (slab pairs, 8 (6 K² + 12 K)) and the dense check (24 times per
+    interval, 8 (8 dof + 4) each), plus the path data (8 × 30 dof); measured ≈ 10 KB per
+    interval for 6 joints."""
+    passes = 6 * columns**2 + 12 * columns
+    dense = 24 * (8 * dof + 4)
+    return 8.0 * float(intervals) * (max(passes, dense) + 30 * dof)
+
+
+def _check_grid(
+    path: Trajectory, grid: Any, limits: Limits, robot: Robot | None, scheme: str
+) -> None:
+    """Refuse a grid over the limits in force before it is made."""
+    if grid is None or (isinstance(grid, (int, np.integer)) and not isinstance(grid, bool)):
+        count = DEFAULT_GRID if grid is None else integer(grid, "grid (intervals)", minimum=2)
+        intervals = float(count) + path.breakpoints().size
+    else:
+        intervals = float(np.size(grid))
+    columns = int(np.sum(np.isfinite(limits.acceleration)))
+    if robot is not None:
+        columns += int(np.sum(np.isfinite(limits.effort)))
+    columns *= 2 if scheme == "interpolation" else 1
+    require_count(intervals, "grid intervals of a time-optimal timing")
+    require_memory(
+        grid_bytes(intervals, path.dof, columns),
+        f"a time-optimal timing on {format_count(intervals)} grid intervals",
+    )
+
+
 def time_optimal(
     path: Trajectory,
     limits: Limits,
@@ -982,23 +1030,26 @@ def time_optimal(
     Raises:
         InvalidInput: bad arguments, or no finite limit on a moving joint.
         TimingInfeasible: no timing meets the limits (the message says where).
+        ResourceLimitExceeded: more grid points than the sample limit, or their arrays
+            (:func:`grid_bytes`) over the memory limit; checked before the grid is made.
     """
     started = time.perf_counter()
     if not isinstance(path, Trajectory):
-        raise InvalidInput(f"path must be a Trajectory (q as a function of s), got {path!r}")
+        raise InvalidInput(
+            f"path must be a Trajectory (q as a function of s), got {type(path).__name__}"
+        )
     if not isinstance(limits, Limits):
         raise InvalidInput(f"limits must be a Limits, got {type(limits).__name__}")
     if limits.dof != path.dof:
         raise InvalidInput(f"limits are for {limits.dof} joints, the path has {path.dof}")
-    if scheme not in SCHEMES:
-        raise InvalidInput(f"unknown scheme {scheme!r} (valid: {', '.join(SCHEMES)})")
-    if backend not in BACKENDS:
-        raise InvalidInput(f"unknown backend {backend!r} (valid: {', '.join(BACKENDS)})")
-    for value, what in ((start_speed, "start_speed"), (end_speed, "end_speed")):
-        if not (math.isfinite(float(value)) and float(value) >= 0):
-            raise InvalidInput(f"{what} must be a finite speed ≥ 0, got {value!r}")
+    choice(scheme, "scheme", SCHEMES)
+    choice(backend, "backend", BACKENDS)
+    dense = flag(dense, "dense")
+    start_speed = number(start_speed, "start_speed", minimum=0.0)
+    end_speed = number(end_speed, "end_speed", minimum=0.0)
     if robot is not None and robot.nv != path.dof:
         raise InvalidInput(f"{robot.name} has {robot.nv} joints, the path has {path.dof}")
+    _check_grid(path, grid, limits, robot, scheme)
     s, corners = _grid(path, grid)
     n_points = s.size
     qs = path.evaluate(s, 1)
@@ -1073,7 +1124,7 @@ def time_optimal(
     # a limit row that does not involve u or x (a joint at rest, no torque term) is either
     # always met or never
     xs, K, Xhi, used = _reachability(
-        rows, s, xv, scheme, float(start_speed) ** 2, float(end_speed) ** 2, backend
+        rows, s, xv, scheme, start_speed * start_speed, end_speed * end_speed, backend
     )
 
     sd = np.sqrt(xs)
@@ -1218,15 +1269,21 @@ def chord_length_path(
     if W.shape[0] == 2:
         c = np.stack([(W[1] - W[0]) / s[1], W[0]])[:, None, :]
         return PiecewisePolynomial(s, c, method="chord-length line")
-    spline = CubicSpline(s, W, bc_type=bc_type)
+    try:
+        spline = CubicSpline(s, W, bc_type=bc_type)
+    except (TypeError, ValueError) as exc:
+        raise InvalidInput(
+            f"bc_type {quote(bc_type)} is not an end condition of scipy's CubicSpline "
+            f"({first_line(str(exc))})"
+        ) from None
     return PiecewisePolynomial.from_ppoly(spline, method="chord-length spline")
 
 
 def _waypoints(waypoints: ArrayLike) -> FloatArray:
     try:
-        W = np.asarray(waypoints, dtype=float)
-    except (TypeError, ValueError):
-        raise InvalidInput("waypoints must be an (M, dof) array of numbers") from None
+        W = real_array(waypoints, "waypoints", finite=False)
+    except InvalidInput:
+        raise InvalidInput("waypoints must be an (M, dof) array of real numbers") from None
     if W.ndim != 2 or W.shape[0] < 2 or W.shape[1] < 1:
         raise InvalidInput(f"waypoints must have shape (M ≥ 2, dof), got {W.shape}")
     if not np.all(np.isfinite(W)):

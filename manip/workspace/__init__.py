@@ -16,9 +16,10 @@ How it works (each step in its module):
   sample; optional filters drop self-colliding configurations (Pinocchio's batch collision
   call on the robot's coal geometry) and those below a manipulability.
 * :mod:`~manip.workspace.grid`: each chunk is binned into dense grids sized in advance from a
-  reach bound and then dropped, so memory stays bounded whatever the sample count: grids below
-  :data:`GRID_MEMORY_LIMIT` (≈ 70 MB for the Panda at 2 cm) plus one chunk's arrays (≈ 10 MB
-  at the default chunk); a 10 M-sample Panda map peaks at ≈ 130 MiB traced, result included.
+  reach bound and then dropped, so memory stays bounded whatever the sample count: the grids
+  (≈ 110 MB for the Panda at 2 cm) plus one chunk's arrays (≈ 15 MB at the default chunk); a
+  10 M-sample Panda map peaks at ≈ 130 MiB traced, result included. Both, and the sample
+  count, are checked against the limits of :mod:`manip.safety.budget` before the run starts.
 * :mod:`~manip.workspace.orientation`: equal-measure orientation bins (approach directions on
   the sphere, or SO(3)) for the reachability index.
 * :mod:`~manip.workspace.result`: the :class:`WorkspaceResult` with ``to_dict()`` (JSON) and
@@ -32,12 +33,20 @@ from __future__ import annotations
 
 from .compute import (
     FINE_CELLS_LIMIT,
-    GRID_MEMORY_LIMIT,
     HISTOGRAM_BINS,
     WorkspaceOptions,
+    chunk_bytes,
     compute_workspace,
 )
-from .grid import Grid, face_boundary, make_grid, manipulability, reach_bound
+from .grid import (
+    Grid,
+    face_boundary,
+    grid_cells,
+    make_grid,
+    manipulability,
+    memory_estimate,
+    reach_bound,
+)
 from .orientation import (
     ORIENTATION_MODES,
     OrientationBins,
@@ -58,7 +67,6 @@ from .sampling import (
 __all__ = [
     "DEFAULT_CHUNK",
     "FINE_CELLS_LIMIT",
-    "GRID_MEMORY_LIMIT",
     "HISTOGRAM_BINS",
     "ORIENTATION_MODES",
     "QUANTITIES",
@@ -71,12 +79,15 @@ __all__ = [
     "SphereBins",
     "WorkspaceOptions",
     "WorkspaceResult",
+    "chunk_bytes",
     "compute_workspace",
     "face_boundary",
+    "grid_cells",
     "joint_limit_margin",
     "joint_space",
     "make_grid",
     "manipulability",
+    "memory_estimate",
     "orientation_bins",
     "reach_bound",
     "sample_configurations",

@@ -14,12 +14,16 @@ import numpy as np
 from ..errors import InvalidInput
 from ..jacobians import TASK_ROWS
 from ..robot import Robot
+from ..safety import current_limits, quote, require_count, require_memory
+from ..safety.budget import format_count
 from ..spatial import FloatArray
+from ..validate import choice, flag, number
 from .grid import (
     Grid,
     cell_index,
     check_resolution,
     face_boundary,
+    grid_cells,
     linear_index,
     make_grid,
     manipulability,
@@ -38,10 +42,6 @@ from .sampling import (
     joint_space,
     unit_stream,
 )
-
-#: Bytes the dense grids of one run may take (counts, sums, maxima, one point per cell, the
-#: r/2 occupancy and the orientation-bin table); beyond it :func:`compute_workspace` refuses.
-GRID_MEMORY_LIMIT = 768 * 2**20
 
 #: Largest r/2 occupancy grid (cells, one byte each) kept for the convergence table.
 FINE_CELLS_LIMIT = 96 * 2**20
@@ -108,41 +108,39 @@ class WorkspaceOptions:
     keep_points: int = 100_000
 
     def __post_init__(self) -> None:
-        check_count(self.samples, "samples")
-        object.__setattr__(self, "resolution", check_resolution(self.resolution))
-        check_count(self.seed, "seed", minimum=0)
+        for name, minimum in (("samples", 1), ("seed", 0), ("chunk", 1), ("keep_points", 0)):
+            self._set(name, check_count(getattr(self, name), name, minimum=minimum))
+        if self.orientation_bins is not None:
+            self._set("orientation_bins", check_count(self.orientation_bins, "orientation_bins"))
+        self._set("resolution", check_resolution(self.resolution))
         check_sampler(self.sampler)
         if self.frame is not None and not isinstance(self.frame, str):
-            raise InvalidInput(f"frame must be a frame name or None, got {self.frame!r}")
-        check_count(self.chunk, "chunk")
+            raise InvalidInput(f"frame must be a frame name or None, got {quote(self.frame)}")
         for name in ("self_collision", "manipulability", "convergence"):
-            if not isinstance(getattr(self, name), (bool, np.bool_)):
-                raise InvalidInput(f"{name} must be True or False, got {getattr(self, name)!r}")
-        if self.progress is not None and not isinstance(self.progress, (bool, np.bool_)):
-            raise InvalidInput(f"progress must be True, False or None, got {self.progress!r}")
+            self._set(name, flag(getattr(self, name), name))
+        if self.progress is not None:
+            self._set("progress", flag(self.progress, "progress (or None)"))
+        choice(self.orientation_mode, "orientation_mode", ORIENTATION_MODES)
+        if self.task is not None:
+            choice(self.task, "task", tuple(TASK_ROWS))
         if self.min_manipulability is not None:
-            try:
-                value = float(self.min_manipulability)
-            except (TypeError, ValueError):
-                value = math.nan
-            if not (math.isfinite(value) and value >= 0):
-                raise InvalidInput(
-                    f"min_manipulability must be a non-negative number, "
-                    f"got {self.min_manipulability!r}"
-                )
-            if not self.manipulability:
-                raise InvalidInput("min_manipulability needs manipulability=True")
-            object.__setattr__(self, "min_manipulability", value)
-        if self.orientation_bins is not None:
-            check_count(self.orientation_bins, "orientation_bins")
-        if self.orientation_mode not in ORIENTATION_MODES:
+            self._set("min_manipulability", self._threshold())
+
+    def _set(self, name: str, value: Any) -> None:
+        object.__setattr__(self, name, value)
+
+    def _threshold(self) -> float:
+        """``min_manipulability`` as a float, checked."""
+        try:
+            value = number(self.min_manipulability, "min_manipulability", minimum=0.0)
+        except InvalidInput:
             raise InvalidInput(
-                f"unknown orientation_mode {self.orientation_mode!r} "
-                f"(valid: {', '.join(ORIENTATION_MODES)})"
-            )
-        if self.task is not None and self.task not in TASK_ROWS:
-            raise InvalidInput(f"unknown task {self.task!r} (valid: {', '.join(TASK_ROWS)})")
-        check_count(self.keep_points, "keep_points", minimum=0)
+                f"min_manipulability must be a non-negative number, "
+                f"got {quote(self.min_manipulability)}"
+            ) from None
+        if not self.manipulability:
+            raise InvalidInput("min_manipulability needs manipulability=True")
+        return value
 
     def replace(self, **changes: Any) -> WorkspaceOptions:
         """A copy with some fields changed.
@@ -333,6 +331,42 @@ def _versions() -> dict[str, str]:
     }
 
 
+def chunk_bytes(rows: int, nv: int) -> float:
+    """Bytes of one chunk's arrays: configurations, poses, Jacobians, manipulability, indices
+    (measured ≈ 190 + 80 nv per configuration: 670 for the PUMA 560, 750 for the Panda;
+    8 (32 + 12 nv) is counted)."""
+    return 8.0 * rows * (32 + 12 * nv)
+
+
+def _check_budget(
+    robot: Robot, options: WorkspaceOptions, radius: float, dim: int, bins: OrientationBins | None
+) -> float:
+    """Refuse a run over the limits in force: its samples (time: the draws are chunked, so
+    memory does not grow with them) and its memory (the dense grids of
+    :func:`~manip.workspace.grid.memory_estimate`, one chunk, the kept points).
+
+    Returns:
+        The bytes needed without the optional r/2 grid.
+
+    Raises:
+        ResourceLimitExceeded: over a limit (the message gives the estimate and the limit).
+    """
+    require_count(options.samples, "workspace samples")
+    nbins = bins.n if bins is not None else 0
+    cells = grid_cells(radius, options.resolution, dim)
+    rows = min(options.samples, options.chunk)
+    kept = min(options.samples, options.keep_points)
+    need = memory_estimate(cells, 0, nbins, dim) + chunk_bytes(rows, robot.nv)
+    need += 16.0 * kept * (4 + robot.nq)  # kept points, configurations, manipulability
+    with_bins = f" with {nbins:,} orientation bins" if nbins else ""
+    require_memory(
+        need,
+        f"a workspace grid of ≈ {format_count(cells)} cells of {options.resolution:g} m over a "
+        f"reach of {radius:.3g} m{with_bins}",
+    )
+    return need
+
+
 def compute_workspace(
     robot: Robot | str, options: WorkspaceOptions | None = None, **overrides: Any
 ) -> WorkspaceResult:
@@ -343,9 +377,15 @@ def compute_workspace(
     (:func:`manip.jacobians.poses_and_jacobians`, or :func:`manip.kinematics.fk_batch` without
     manipulability). Each chunk is binned into dense grids sized beforehand from a reach bound
     (:mod:`manip.workspace.grid`) and then dropped, so memory does not grow with ``samples``:
-    the grids (bounded by :data:`GRID_MEMORY_LIMIT`; ≈ 70 MB for the Panda at 2 cm) plus one
-    chunk's arrays (measured: 10 M Panda samples at 2 cm peak at ≈ 130 MiB traced, the result's
-    per-voxel maps included).
+    the grids (≈ 110 MB for the Panda at 2 cm) plus one chunk's arrays (measured: 10 M Panda
+    samples at 2 cm peak at ≈ 130 MiB traced, the result's per-voxel maps included).
+
+    Before anything is allocated the request is checked against the limits in force
+    (:mod:`manip.safety.budget`): ``samples`` against the sample limit (they cost time), and
+    against the memory limit the grids (:func:`~manip.workspace.grid.memory_estimate` of the
+    cells :func:`~manip.workspace.grid.grid_cells` gives for the reach bound and the
+    resolution, with the orientation bins), one chunk (:func:`chunk_bytes`) and the kept
+    points (16 × (4 + nq) bytes each).
 
     Definitions:
 
@@ -376,7 +416,8 @@ def compute_workspace(
       has every joint at mid-range, 0 when every sample has a joint at a limit.
     * **convergence**: the estimate after N/16, N/8, N/4, N/2 and N draws at r, and with all
       draws at 2r (cells pooled), r and r/2 (a one-byte occupancy grid kept alongside, when
-      it fits in :data:`FINE_CELLS_LIMIT` cells), with the relative changes.
+      it fits in :data:`FINE_CELLS_LIMIT` cells and the memory limit), with the relative
+      changes.
 
     Args:
         robot: The robot (or a spec for :func:`manip.load`).
@@ -388,8 +429,9 @@ def compute_workspace(
         numbers.
 
     Raises:
-        InvalidInput: a bad option (named), a joint that cannot be sampled, or grids that
-            would need more than :data:`GRID_MEMORY_LIMIT` (the message gives the size).
+        InvalidInput: a bad option (named), or a joint that cannot be sampled.
+        ResourceLimitExceeded: more samples or memory than the limits in force allow (the
+            message gives the estimate and the limit).
         FrameNotFound: unknown frame.
     """
     from ..jacobians import poses_and_jacobians
@@ -414,21 +456,15 @@ def compute_workspace(
         if options.orientation_bins is not None
         else None
     )
-
     centre, radius = reach_bound(robot, fid)
-    grid = make_grid(centre, max(radius, options.resolution), options.resolution, dim)
+    radius = max(radius, options.resolution)
+    need = _check_budget(robot, options, radius, dim, bins)
+    grid = make_grid(centre, radius, options.resolution, dim)
     fine = grid.refined(2) if options.convergence else None
-    nbins = bins.n if bins is not None else 0
-    need = memory_estimate(grid.size, 0, nbins)
-    if need > GRID_MEMORY_LIMIT:
-        raise InvalidInput(
-            f"resolution {options.resolution:g} m needs a {grid.size:,}-cell grid "
-            f"({'×'.join(map(str, grid.shape))}) of {need / 2**20:,.0f} MiB with "
-            f"{nbins} orientation bins, above the {GRID_MEMORY_LIMIT / 2**20:.0f} MiB limit: "
-            "use a coarser resolution or fewer bins"
-        )
-    if fine is not None and (fine.size > FINE_CELLS_LIMIT or need + fine.size > GRID_MEMORY_LIMIT):
-        fine = None
+    if fine is not None and (
+        fine.size > FINE_CELLS_LIMIT or need + fine.size > current_limits().memory
+    ):
+        fine = None  # the r/2 column of the convergence table is optional
     margin_on = bool(space.limited.any())
     acc = _Accumulator(grid, fine, bins, options.manipulability, margin_on)
     hist = _Histogram() if options.manipulability else None
@@ -442,7 +478,6 @@ def compute_workspace(
     n = options.samples
     marks = [max(1, n >> k) for k in (4, 3, 2, 1)] if options.convergence else []
     marks = sorted(set(m for m in marks if m < n))
-    sizes = chunk_sizes(n, options.chunk, marks)
     rejected = {"self_collision": 0, "min_manipulability": 0}
     kept_total = 0
     keep_p: list[FloatArray] = []
@@ -452,7 +487,9 @@ def compute_workspace(
     by_samples: list[ConvergenceRow] = []
     drawn = 0
     bar = _progress(options.progress, n, f"workspace {robot.name}")
-    stream = unit_stream(space.dim, sizes, seed=options.seed, sampler=options.sampler, total=n)
+    sizes = chunk_sizes(n, options.chunk, marks)
+    draws = chunk_sizes(n, options.chunk, marks)  # the same sizes again, for the stream
+    stream = unit_stream(space.dim, draws, seed=options.seed, sampler=options.sampler, total=n)
     try:
         for m in sizes:
             t0 = time.perf_counter()

@@ -19,6 +19,7 @@ import numpy as np
 
 from ..errors import InvalidInput
 from ..robot import Robot
+from ..safety import quote
 from ..spatial import FloatArray
 
 
@@ -91,8 +92,19 @@ class Grid:
 
 
 def make_grid(centre: FloatArray, radius: float, resolution: float, dim: int) -> Grid:
-    """The grid around a reach ball (see the module docstring)."""
-    r = float(resolution)
+    """The grid around a reach ball (see the module docstring).
+
+    Raises:
+        InvalidInput: a bad resolution, or one so fine that the cells cannot be indexed
+            (compute_workspace refuses such grids by their memory first).
+    """
+    r = check_resolution(resolution)
+    cells = grid_cells(radius, r, dim)
+    if not cells <= MAX_CELLS:
+        raise InvalidInput(
+            f"resolution {r:g} m makes a grid of ≈ {cells:.3g} cells around a reach of "
+            f"{float(radius):.3g} m: too many to index (at most {MAX_CELLS:.3g})"
+        )
     c = np.asarray(centre, dtype=float)[:dim]
     lo = np.floor((c - radius) / r - 0.5).astype(np.int64) - 1
     hi = np.ceil((c + radius) / r + 0.5).astype(np.int64) + 1
@@ -100,6 +112,20 @@ def make_grid(centre: FloatArray, radius: float, resolution: float, dim: int) ->
     n += n % 2
     origin = (lo - 0.5) * r
     return Grid(origin, r, tuple(int(v) for v in n))
+
+
+#: Cells a grid may have at most (its flat indices and sizes stay exact in int64).
+MAX_CELLS = 2.0**60
+
+
+def grid_cells(radius: float, resolution: float, dim: int) -> float:
+    """Cells of :func:`make_grid`'s grid around a ball of ``radius`` [m], an upper bound
+    computed in floating point (``inf`` for a non-finite radius), so that a request can be
+    sized before anything is allocated."""
+    per_axis = 2.0 * float(radius) / float(resolution) + 6.0
+    if not per_axis < 1e100:  # (a float power would overflow; NaN and inf land here too)
+        return math.inf
+    return per_axis**dim
 
 
 def face_boundary(occupied: np.ndarray) -> np.ndarray:
@@ -187,18 +213,43 @@ def linear_index(idx: np.ndarray, shape: tuple[int, ...], shift: int = 0) -> np.
     return lin
 
 
-def memory_estimate(cells: int, fine_cells: int, bins: int) -> int:
-    """Bytes held by the grids of one run (see :func:`manip.workspace.compute_workspace`)."""
-    per_cell = 8 + 8 + 8 + 8 + 12  # count, Σw, max w, margin, one point (float32)
-    return cells * per_cell + fine_cells + cells * bins
+#: Bytes per cell at the peak of :func:`~manip.workspace.compute_workspace`: count, Σw, max w,
+#: joint-limit margin and the farthest distance (8 each), 4 per coordinate of the point kept per
+#: cell (float32), and ≈ 40 more while the result's maps are formed (measured: ≈ 74 on the
+#: PUMA 560 and the Panda at 2 cm).
+BYTES_PER_CELL = 5 * 8 + 40
+#: Bytes per cell and orientation bin (one flag each), and per cell with bins on (the bins
+#: reached and the index; measured: bins + 20).
+BYTES_PER_BIN = 1
+BYTES_WITH_BINS = 24
+
+
+def memory_estimate(cells: float, fine_cells: float, bins: int, dim: int = 3) -> float:
+    """Bytes held by the grids of one run (see :func:`manip.workspace.compute_workspace`): per
+    cell :data:`BYTES_PER_CELL` plus 4 per coordinate, one byte per cell of the r/2 occupancy
+    grid (``fine_cells``), and with ``bins`` orientation bins ``bins + 24`` per cell."""
+    per_cell = BYTES_PER_CELL + 4 * dim
+    if bins:
+        per_cell += BYTES_PER_BIN * bins + BYTES_WITH_BINS
+    return float(cells) * per_cell + float(fine_cells)
+
+
+#: Coarsest resolution accepted [m] (a grid always has at least six cells per axis: coarser
+#: cells than this measure nothing, and their volumes would overflow).
+MAX_RESOLUTION = 1e6
 
 
 def check_resolution(resolution: object) -> float:
-    """A finite positive resolution [m], or :class:`InvalidInput`."""
+    """A finite positive resolution [m] up to :data:`MAX_RESOLUTION`, or :class:`InvalidInput`."""
+    if isinstance(resolution, (bool, np.bool_, str, bytes, complex)):
+        raise InvalidInput(f"resolution must be a number [m], got {quote(resolution)}")
     try:
         r = float(resolution)  # type: ignore[arg-type]
-    except (TypeError, ValueError):
-        raise InvalidInput(f"resolution must be a number [m], got {resolution!r}") from None
-    if isinstance(resolution, bool) or not math.isfinite(r) or r <= 0:
-        raise InvalidInput(f"resolution must be a positive length [m], got {resolution!r}")
+    except (TypeError, ValueError, OverflowError):
+        raise InvalidInput(f"resolution must be a number [m], got {quote(resolution)}") from None
+    if not (math.isfinite(r) and 0 < r <= MAX_RESOLUTION):
+        raise InvalidInput(
+            f"resolution must be a positive length [m] up to {MAX_RESOLUTION:g}, "
+            f"got {quote(resolution)}"
+        )
     return r

@@ -29,8 +29,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import InvalidInput
+from ..safety import require_memory
 from ..spatial import FloatArray
+from ..validate import choice, integer
 
 #: Valid ``orientation_mode`` values (``"planar"`` is chosen for planar arms).
 ORIENTATION_MODES = ("approach", "so3")
@@ -71,19 +72,30 @@ class SphereBins:
         return self.offsets[band] + sector
 
 
+def _band_count(n: int) -> int:
+    return max(1, round(math.sqrt(math.pi * n) / 2))
+
+
+def _check_partition(n: int) -> None:
+    """Refuse a partition whose band arrays (six of ``K ≈ √(πn)/2`` values) exceed the memory
+    limit."""
+    bands = math.sqrt(math.pi * n) / 2
+    require_memory(48.0 * bands, f"an equal-area partition of the sphere into {n:,} cells")
+
+
 def sphere_bins(n: int) -> SphereBins:
     """The equal-area zonal partition of the sphere into ``n`` cells.
 
     Raises:
-        InvalidInput: ``n < 1``.
+        InvalidInput: ``n`` not an integer ≥ 1.
+        ResourceLimitExceeded: its ≈ 48 √(πn)/2 bytes of band arrays over the memory limit.
     """
-    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
-        raise InvalidInput(f"number of sphere bins must be a positive integer, got {n!r}")
-    n = int(n)
-    bands = max(1, round(math.sqrt(math.pi * n) / 2))
+    n = integer(n, "number of sphere bins")
+    _check_partition(n)
+    bands = _band_count(n)
     theta = np.linspace(0.0, math.pi, bands + 1)
     share = (np.cos(theta[:-1]) - np.cos(theta[1:])) / 2 * n  # ideal cells per band
-    cumulative = np.round(np.cumsum(share)).astype(int)
+    cumulative = np.round(np.cumsum(share)).astype(np.int64)
     cumulative[-1] = n
     counts = np.diff(np.concatenate([[0], cumulative]))
     if np.any(counts < 1):  # tiny n: fewer, fuller bands
@@ -95,11 +107,17 @@ def sphere_bins(n: int) -> SphereBins:
 
 
 def _roll_count(n: int) -> int:
+    """Roll sectors for ``n`` SO(3) bins (see the module docstring): the divisor of n nearest
+    (in ratio) to ``∛(πn)`` when one lies within a factor 2 of it, else ``round(∛(πn))``. Only
+    the candidates within the factor 2 are tried (≈ 1.5 ∛(πn) of them, vectorised)."""
     target = (math.pi * n) ** (1.0 / 3.0)
-    divisors = [d for d in range(1, n + 1) if n % d == 0]
-    best = min(divisors, key=lambda d: abs(math.log(d / target)))
-    if abs(math.log(best / target)) <= math.log(2.0):
-        return best
+    lo, hi = max(1, math.ceil(target / 2.0)), min(n, math.floor(2.0 * target))
+    d = np.arange(lo, hi + 1, dtype=np.int64)
+    divisors = d[n % d == 0] if d.size else d
+    if divisors.size:
+        best = int(divisors[np.argmin(np.abs(np.log(divisors / target)))])
+        if abs(math.log(best / target)) <= math.log(2.0):
+            return best
     return max(1, round(target))
 
 
@@ -157,15 +175,13 @@ def orientation_bins(n: int, mode: str = "approach", *, planar: bool = False) ->
     """The orientation binning for ``n`` bins in ``mode`` (``"planar"`` when ``planar``).
 
     Raises:
-        InvalidInput: ``n < 1`` or an unknown mode.
+        InvalidInput: ``n`` not an integer ≥ 1, or an unknown mode.
+        ResourceLimitExceeded: the sphere partition over the memory limit.
     """
-    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
-        raise InvalidInput(f"orientation_bins must be a positive integer, got {n!r}")
-    if mode not in ORIENTATION_MODES:
-        raise InvalidInput(
-            f"unknown orientation_mode {mode!r} (valid: {', '.join(ORIENTATION_MODES)})"
-        )
-    n = int(n)
+    n = integer(n, "orientation_bins")
+    choice(mode, "orientation_mode", ORIENTATION_MODES)
+    if not planar:
+        _check_partition(n)
     if planar:
         return OrientationBins("planar", n, None, 1, n)
     if mode == "approach":

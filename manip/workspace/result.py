@@ -12,6 +12,7 @@ import numpy as np
 
 from ..errors import InvalidInput
 from ..spatial import FloatArray
+from ..validate import choice, number, require_json
 from .grid import Grid
 
 #: Per-voxel quantities :meth:`WorkspaceResult.cross_section` can return.
@@ -242,8 +243,7 @@ class WorkspaceResult:
         Raises:
             InvalidInput: unknown name, or a map this run did not compute.
         """
-        if name not in QUANTITIES:
-            raise InvalidInput(f"unknown quantity {name!r} (valid: {', '.join(QUANTITIES)})")
+        choice(name, "quantity", QUANTITIES)
         if name == "occupancy":
             return self.occupied.astype(float)
         if name == "count":
@@ -284,8 +284,7 @@ class WorkspaceResult:
         Raises:
             InvalidInput: bad axis or quantity, or ``value`` outside the grid.
         """
-        if axis not in AXES:
-            raise InvalidInput(f"axis must be one of x, y, z, got {axis!r}")
+        choice(axis, "axis", AXES)
         data = self.quantity(quantity)
         g = self.grid
         if self.planar:
@@ -296,12 +295,9 @@ class WorkspaceResult:
             image = np.asarray(data).T
             return image, self._extent((0, 1))
         a = AXES.index(axis)
-        try:
-            value = float(value)
-        except (TypeError, ValueError):
-            raise InvalidInput(f"value must be a number [m], got {value!r}") from None
+        value = number(value, "value [m]")
         k = int(math.floor((value - g.origin[a]) / g.resolution))
-        if not (0 <= k < g.shape[a]) or not math.isfinite(value):
+        if not (0 <= k < g.shape[a]):
             lo, hi = g.origin[a], g.origin[a] + g.shape[a] * g.resolution
             raise InvalidInput(f"{axis} = {value:g} m is outside the grid ({lo:.4g} … {hi:.4g} m)")
         keep = tuple(i for i in range(3) if i != a)
@@ -325,7 +321,14 @@ class WorkspaceResult:
         Args:
             arrays: Also the occupied cells (``cells``: per-axis indices) and their counts,
                 manipulability, margin and reachability index, and the kept points.
+
+        Raises:
+            ResourceLimitExceeded: with ``arrays``, when those lists (≈ 152 bytes per number on
+                their way to JSON) exceed the memory limit.
         """
+        if arrays:
+            values = self.occupied_voxels * (self.grid.dim + 5) + self.points.size
+            require_json(values, f"{self.occupied_voxels:,} occupied cells")
         out: dict[str, Any] = {
             "robot": self.robot,
             "frame": self.frame,

@@ -24,7 +24,9 @@ import numpy as np
 
 from ..errors import InvalidInput
 from ..robot import Robot
+from ..safety import quote, require_count, require_memory
 from ..spatial import FloatArray
+from ..validate import choice, integer
 
 #: Valid ``sampler`` values.
 SAMPLERS = ("uniform", "sobol", "halton")
@@ -98,7 +100,7 @@ def joint_space(robot: Robot) -> JointSpace:
             if not finite:
                 if prismatic:
                     raise InvalidInput(
-                        f"joint {name!r} is prismatic without finite limits "
+                        f"joint {quote(name)} is prismatic without finite limits "
                         f"([{lo:g}, {hi:g}]): cannot sample its range"
                     )
                 lo, hi = -math.pi, math.pi
@@ -115,7 +117,7 @@ def joint_space(robot: Robot) -> JointSpace:
             limited.append(False)
         else:
             raise InvalidInput(
-                f"joint {name!r} ({short.removeprefix('JointModel')}, nq = {joint.nq}, "
+                f"joint {quote(name)} ({short.removeprefix('JointModel')}, nq = {joint.nq}, "
                 f"nv = {joint.nv}) cannot be sampled: workspace sampling supports revolute, "
                 "prismatic and continuous joints"
             )
@@ -133,9 +135,7 @@ def joint_space(robot: Robot) -> JointSpace:
 
 def check_sampler(sampler: str) -> str:
     """``sampler`` itself, or :class:`InvalidInput` listing the valid ones."""
-    if sampler not in SAMPLERS:
-        raise InvalidInput(f"unknown sampler {sampler!r} (valid: {', '.join(SAMPLERS)})")
-    return sampler
+    return choice(sampler, "sampler", SAMPLERS)
 
 
 def _qmc_engine(sampler: str, dim: int, seed: int, n: int) -> object:
@@ -179,25 +179,27 @@ def unit_stream(
         yield np.minimum(u, np.nextafter(1.0, 0.0))
 
 
-def chunk_sizes(n: int, chunk: int, marks: Iterable[int] = ()) -> list[int]:
-    """Chunk sizes that add up to ``n``, at most ``chunk`` each, with a cut at every mark."""
+def chunk_sizes(n: int, chunk: int, marks: Iterable[int] = ()) -> Iterator[int]:
+    """Chunk sizes that add up to ``n``, at most ``chunk`` each, with a cut at every mark
+    (yielded one by one: a billion one-row chunks cost no list)."""
     cuts = sorted({int(m) for m in marks if 0 < m < n} | {n})
-    sizes, start = [], 0
+    start = 0
     for cut in cuts:
         while start < cut:
             step = min(chunk, cut - start)
-            sizes.append(step)
+            yield step
             start += step
-    return sizes
 
 
 def check_count(value: object, what: str, *, minimum: int = 1) -> int:
     """An integer ``≥ minimum`` (bools refused), or :class:`InvalidInput` naming ``what``."""
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
-        raise InvalidInput(f"{what} must be an integer, got {value!r}")
-    if value < minimum:
-        raise InvalidInput(f"{what} must be at least {minimum}, got {value}")
-    return int(value)
+    return integer(value, what, minimum=minimum)
+
+
+def _chunk_bytes(chunk: int, space: JointSpace) -> float:
+    """Bytes of one chunk of :func:`sample_configurations`: unit-cube points and
+    configurations, 8 per value."""
+    return 8.0 * chunk * (space.dim + space.nq)
 
 
 def sample_configurations(
@@ -210,6 +212,10 @@ def sample_configurations(
 ) -> Iterator[FloatArray]:
     """Configurations inside the joint limits, in chunks (see the module docstring).
 
+    The arguments are checked, and the request against the limits in force, when this is
+    called (not at the first ``next``): ``n`` against the sample limit, one chunk's arrays
+    (``8 × chunk × (dof + nq)`` bytes) against the memory limit.
+
     Args:
         robot: The robot (revolute, prismatic and continuous joints).
         n: Number of configurations.
@@ -219,20 +225,25 @@ def sample_configurations(
             scrambled and seeded; Halton is ≈ 20× slower than Sobol).
         chunk: At most this many configurations per yielded array.
 
-    Yields:
-        Arrays of shape ``(m, nq)`` [rad] / [m], ``m ≤ chunk``, ``n`` rows in all.
+    Returns:
+        An iterator of arrays of shape ``(m, nq)`` [rad] / [m], ``m ≤ chunk``, ``n`` rows in
+        all.
 
     Raises:
         InvalidInput: bad ``n``, ``chunk``, ``seed`` or ``sampler``, or a joint that cannot be
             sampled.
+        ResourceLimitExceeded: ``n`` or one chunk over the limits in force.
     """
     n = check_count(n, "samples")
     chunk = check_count(chunk, "chunk")
     seed = check_count(seed, "seed", minimum=0)
     check_sampler(sampler)
     space = joint_space(robot)
-    for u in unit_stream(space.dim, chunk_sizes(n, chunk), seed=seed, sampler=sampler, total=n):
-        yield space.configurations(u)
+    require_count(n, "sampled configurations")
+    rows = min(n, chunk)
+    require_memory(_chunk_bytes(rows, space), f"a chunk of {rows:,} configurations")
+    stream = unit_stream(space.dim, chunk_sizes(n, chunk), seed=seed, sampler=sampler, total=n)
+    return (space.configurations(u) for u in stream)
 
 
 def joint_limit_margin(space: JointSpace, Q: FloatArray) -> FloatArray | None:
