@@ -306,7 +306,8 @@ def _boundary_or_interior(
     if len(lost) > 1:
         return "interior"  # more than one direction: not a simple fold
     u = U[:, lost[0]]
-    N = np.array([Vt[i] for i in range(k) if s[i] < tol] + [Vt[i] for i in range(k, n)]).T
+    null = [Vt[i] for i in range(k) if s[i] < tol] + [Vt[i] for i in range(k, n)]
+    N = np.array(null, dtype=float).reshape(len(null), n).T  # (n, 0) when there is none
     # H_ij = ∂(u · J_p[:, i]) / ∂q_j by central differences of the Jacobian.
     H = np.zeros((n, n))
     for j in range(n):
@@ -960,7 +961,7 @@ def distribution(
     }
     histograms = {}
     for k, a in values.items():
-        counts, edges = np.histogram(a, bins=50)
+        counts, edges = np.histogram(a, bins=50, range=_histogram_range(a))
         histograms[k] = ([int(c) for c in counts], [float(e) for e in edges])
     return Distribution(
         robot=robot.name,
@@ -995,6 +996,16 @@ class NearestSingularity:
     distance: float
     report: Singularity
     success: bool
+
+
+def _histogram_range(values: FloatArray) -> tuple[float, float]:
+    """The values' range, widened where it is too narrow for 50 bins of distinct floats (a
+    measure that is the same, up to rounding, everywhere: a degenerate or planar arm)."""
+    lo, hi = float(np.min(values)), float(np.max(values))
+    pad = max(1e-12, 1e-9 * max(abs(lo), abs(hi)))
+    if hi - lo < 50 * pad:
+        return lo - 25 * pad, hi + 25 * pad
+    return lo, hi
 
 
 def nearest_singularity(

@@ -43,9 +43,22 @@ def _one_line_warning(message, category, filename, lineno, file=None, line=None)
     print(f"manip: warning: {text[:500]}", file=sys.stderr)
 
 
+#: Command-line arguments at most: argparse's matching of repeated options grows with the
+#: square of their number (20 000 words parse in ≈ 4 s, 60 000 in ≈ 40 s).
+MAX_ARGUMENTS = 20_000
+
+
 def run_command_line(argv: Sequence[str] | None = None) -> int:
     """Parse ``argv`` and run the command; returns the exit status."""
-    args = build_parser().parse_args(argv)
+    words = list(sys.argv[1:] if argv is None else argv)
+    if len(words) > MAX_ARGUMENTS:
+        print(
+            f"manip: error: {len(words):,} command-line arguments, more than {MAX_ARGUMENTS:,} "
+            "(for long lists of waypoints use the Python API)",
+            file=sys.stderr,
+        )
+        return 2
+    args = build_parser().parse_args(words)
     with warnings.catch_warnings():  # restores the filters and showwarning afterwards
         warnings.showwarning = _one_line_warning
         # Our own warnings (joint limits, …: UserWarning) reach the user; libraries'

@@ -54,7 +54,7 @@ def cmd_traj(args: argparse.Namespace) -> int:
             speed=args.speed,
             limits=limits,
         )
-        extra["cartesian"] = result.to_dict()
+        extra["cartesian"] = result.to_dict(timings=args.timings)
         problems = [p.message for p in result.problems]
         trajectory = result.trajectory
         if trajectory is None:
@@ -95,7 +95,7 @@ def cmd_traj(args: argparse.Namespace) -> int:
             if not optimized.success:
                 problems.append(f"optimisation failed: {optimized.reason}")
             trajectory = optimized.trajectory
-            extra["optimization"] = optimized.to_dict()
+            extra["optimization"] = optimized.to_dict(timings=args.timings)
         else:
             trajectory = tr.joint_trajectory(
                 args.method,
@@ -109,7 +109,9 @@ def cmd_traj(args: argparse.Namespace) -> int:
     if trajectory is None:  # an optimisation that found nothing to write
         print(f"manip traj: {problems[0] if problems else 'no trajectory'}", file=sys.stderr)
         return 1
-    record = tr.trajectory_record(robot, trajectory, limits=limits, payload=payload, extra=extra)
+    record = tr.trajectory_record(
+        robot, trajectory, limits=limits, payload=payload, extra=extra, timings=args.timings
+    )
     write_with(out, lambda path: tr.write_trajectory(record, path), force=args.force)
     check = record.extra["limit_check"]
     print(

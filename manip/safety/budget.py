@@ -39,6 +39,9 @@ DEFAULT_JOINTS = 200
 DEFAULT_FILE_BYTES = 16 * MiB
 #: Bytes of one mesh file a URDF names.
 DEFAULT_MESH_BYTES = 128 * MiB
+#: Waypoints of one trajectory (a joint-space path through more is a job for a planner or
+#: a spline fit; 5 000 take ≈ 4 s to time and record).
+DEFAULT_WAYPOINTS = 5_000
 #: Bytes of one D-H table file (200 links take ≈ 40 KiB; YAML parses ≈ 1 MiB/s).
 DEFAULT_TABLE_BYTES = 1 * MiB
 
@@ -55,6 +58,7 @@ class ResourceLimits:
         file_bytes: Size of one input file read as text [B].
         mesh_bytes: Size of one mesh file [B].
         table_bytes: Size of one D-H table file [B].
+        waypoints: Waypoints of one trajectory.
     """
 
     memory: int = DEFAULT_MEMORY
@@ -63,6 +67,7 @@ class ResourceLimits:
     file_bytes: int = DEFAULT_FILE_BYTES
     mesh_bytes: int = DEFAULT_MESH_BYTES
     table_bytes: int = DEFAULT_TABLE_BYTES
+    waypoints: int = DEFAULT_WAYPOINTS
 
 
 #: The option (CLI) / keyword (Python) that raises each limit, quoted in messages.
@@ -73,6 +78,7 @@ _RAISED_BY = {
     "file_bytes": "manip.safety.resource_limits(file_bytes=...)",
     "mesh_bytes": "manip.safety.resource_limits(mesh_bytes=...)",
     "table_bytes": "manip.safety.resource_limits(table_bytes=...)",
+    "waypoints": "manip.safety.resource_limits(waypoints=...)",
 }
 
 # ResourceLimits is frozen: sharing the default instance is safe.
@@ -96,6 +102,7 @@ def resource_limits(
     file_bytes: int | float | str | None = None,
     mesh_bytes: int | float | str | None = None,
     table_bytes: int | float | str | None = None,
+    waypoints: int | None = None,
 ) -> Iterator[ResourceLimits]:
     """Raise (or lower) limits for the code inside the ``with`` block.
 
@@ -106,6 +113,7 @@ def resource_limits(
         file_bytes: Bytes of an input file, or a size string.
         mesh_bytes: Bytes of a mesh file, or a size string.
         table_bytes: Bytes of a D-H table file, or a size string.
+        waypoints: Waypoints of a trajectory.
 
     Yields:
         The limits in force inside the block.
@@ -123,6 +131,8 @@ def resource_limits(
         changes["mesh_bytes"] = parse_size(mesh_bytes, "mesh_bytes")
     if table_bytes is not None:
         changes["table_bytes"] = parse_size(table_bytes, "table_bytes")
+    if waypoints is not None:
+        changes["waypoints"] = _positive_int(waypoints, "waypoints")
     token = _LIMITS.set(replace(_LIMITS.get(), **changes))
     try:
         yield _LIMITS.get()
@@ -210,7 +220,7 @@ def require_count(count: float, what: str, limit_name: str = "samples") -> None:
     Args:
         count: The count the request asks for (a float is accepted).
         what: What is counted, for the message (``"workspace samples"``).
-        limit_name: ``"samples"`` or ``"joints"``.
+        limit_name: ``"samples"``, ``"joints"`` or ``"waypoints"``.
 
     Raises:
         ResourceLimitExceeded: ``count`` over the limit (or not finite).

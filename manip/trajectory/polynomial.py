@@ -34,6 +34,7 @@ from scipy.linalg import solve_banded
 
 from ..errors import InvalidInput
 from ..safety import quote
+from ..safety.budget import require_count
 from ..spatial import FloatArray
 from ..validate import real_array
 from .base import MAX_DURATION, PiecewisePolynomial, positive_duration
@@ -103,6 +104,7 @@ def waypoint_array(waypoints: ArrayLike, what: str = "waypoints") -> FloatArray:
         raise InvalidInput(
             f"{what} must have shape (K, dof) with K ≥ 2 waypoints, got shape {w.shape}"
         )
+    require_count(w.shape[0], what, "waypoints")
     if not np.all(np.isfinite(w)):
         raise InvalidInput(f"{what} contain NaN or inf")
     return w
