@@ -8,7 +8,12 @@ Python itself would raise (``TypeError``, ``ValueError``, ``OverflowError``, a s
 imaginary part) never reaches the caller.
 
 :func:`require_json` is the memory check of turning arrays into JSON (Python lists, then text):
-≈ :data:`JSON_VALUE_BYTES` per number against 8 in a numpy array.
+≈ :data:`JSON_VALUE_BYTES` per number against 8 in a numpy array. :func:`fits` is the budget test
+of the hot paths (a per-knot IK, a trajectory evaluation), which format their message only when
+it fails.
+
+(Shared by :mod:`manip.workspace`, :mod:`manip.singularity`, :mod:`manip.dynamics`,
+:mod:`manip.ik` and :mod:`manip.trajectory`; a candidate for :mod:`manip.safety`.)
 """
 
 from __future__ import annotations
@@ -176,6 +181,8 @@ def _converted(value: Any, what: str) -> FloatArray:
             raw = raw.astype(float)
         except (TypeError, ValueError, OverflowError):
             raise InvalidInput(f"{what} must be an array of numbers, got {quote(value)}") from None
+    if not (raw.dtype == np.float64 and raw.flags.c_contiguous):  # a copy is made: size it
+        require_memory(8.0 * raw.size, f"{what}: a copy of {raw.size:,} numbers")
     return np.asarray(raw, dtype=np.float64, order="C")  # (ascontiguousarray makes 0-d 1-d)
 
 
