@@ -6,12 +6,12 @@ from __future__ import annotations
 
 import json
 import math
-import time
 from types import SimpleNamespace
 
 import numpy as np
 import pinocchio as pin
 import pytest
+from refusals import refused
 
 import manip
 import manip.dynamics as dyn
@@ -524,14 +524,6 @@ def test_gravity_map_png(tmp_path):
 
 
 # ---------------------------------------------------------------------- resource limits
-def refused(call, match):
-    """``call()`` raises ResourceLimitExceeded within a second, the estimate in the message."""
-    start = time.perf_counter()
-    with pytest.raises(ResourceLimitExceeded, match=match) as info:
-        call()
-    assert time.perf_counter() - start < 1.0
-    assert "over the limit of" in str(info.value) and not info.value.estimate <= info.value.limit
-    return info.value
 
 
 def test_huge_gravity_maps_and_samples_are_refused_at_once(robots):

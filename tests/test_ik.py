@@ -8,6 +8,7 @@ import time
 
 import numpy as np
 import pytest
+from refusals import refused
 
 import manip
 from manip import ik
@@ -299,14 +300,6 @@ def test_cli_ik(capsys):
 
 
 # ---------------------------------------------------------------------- resource limits
-def refused(call, match):
-    """``call()`` raises ResourceLimitExceeded within a second, the estimate in the message."""
-    start = time.perf_counter()
-    with pytest.raises(ResourceLimitExceeded, match=match) as info:
-        call()
-    assert time.perf_counter() - start < 1.0
-    assert "over the limit of" in str(info.value) and not info.value.estimate <= info.value.limit
-    return info.value
 
 
 def test_absurd_start_and_restart_counts_are_refused_at_once():

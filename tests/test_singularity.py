@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import json
 import math
-import time
 
 import numpy as np
 import pytest
+from refusals import refused
 from scipy.optimize import brentq
 
 import manip
@@ -274,14 +274,6 @@ def test_bad_input(puma):
 
 
 # ---------------------------------------------------------------------- resource limits
-def refused(call, match):
-    """``call()`` raises ResourceLimitExceeded within a second, the estimate in the message."""
-    start = time.perf_counter()
-    with pytest.raises(ResourceLimitExceeded, match=match) as info:
-        call()
-    assert time.perf_counter() - start < 1.0
-    assert "over the limit of" in str(info.value) and not info.value.estimate <= info.value.limit
-    return info.value
 
 
 def test_huge_maps_and_distributions_are_refused_at_once(puma):

@@ -6,11 +6,11 @@ from __future__ import annotations
 
 import functools
 import json
-import time
 import tracemalloc
 
 import numpy as np
 import pytest
+from refusals import refused
 from scipy.interpolate import PPoly
 
 import manip
@@ -333,14 +333,6 @@ def test_check_limits_and_scale_to_fit():
 
 
 # ---------------------------------------------------------------------- resource limits
-def refused(call, match):
-    """``call()`` raises ResourceLimitExceeded within a second, the estimate in the message."""
-    start = time.perf_counter()
-    with pytest.raises(ResourceLimitExceeded, match=match) as info:
-        call()
-    assert time.perf_counter() - start < 1.0
-    assert "over the limit of" in str(info.value) and not info.value.estimate <= info.value.limit
-    return info.value
 
 
 def _quintic(duration: float) -> PiecewisePolynomial:

@@ -9,11 +9,11 @@ from __future__ import annotations
 
 import json
 import math
-import time
 
 import numpy as np
 import pinocchio as pin
 import pytest
+from refusals import refused
 
 import manip
 from manip import ik
@@ -484,14 +484,6 @@ def test_q_near_picks_the_start_branch_and_excludes_q0():
 
 
 # ---------------------------------------------------------------------- resource limits
-def refused(call, match):
-    """``call()`` raises ResourceLimitExceeded within a second, the estimate in the message."""
-    start = time.perf_counter()
-    with pytest.raises(ResourceLimitExceeded, match=match) as info:
-        call()
-    assert time.perf_counter() - start < 1.0
-    assert "over the limit of" in str(info.value) and not info.value.estimate <= info.value.limit
-    return info.value
 
 
 def _line_goal(puma):

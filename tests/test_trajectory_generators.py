@@ -5,7 +5,6 @@ waypoints, the dispatcher and its errors."""
 from __future__ import annotations
 
 import math
-import time
 
 import numpy as np
 import pytest
@@ -778,14 +777,6 @@ def test_input_validation():
 
 
 # ---------------------------------------------------------------------- resource limits
-def refused(call, match):
-    """``call()`` raises ResourceLimitExceeded within a second, the estimate in the message."""
-    start = time.perf_counter()
-    with pytest.raises(ResourceLimitExceeded, match=match) as info:
-        call()
-    assert time.perf_counter() - start < 1.0
-    assert "over the limit of" in str(info.value) and not info.value.estimate <= info.value.limit
-    return info.value
 
 
 @pytest.mark.parametrize("method", GENERATOR_METHODS)

@@ -3,11 +3,11 @@
 from __future__ import annotations
 
 import json
-import time
 
 import numpy as np
 import pinocchio as pin
 import pytest
+from refusals import refused
 
 import manip
 from manip.errors import InvalidInput, JointLimitError, ResourceLimitExceeded
@@ -265,14 +265,6 @@ def test_bad_input(waypoints, panda_limits, panda) -> None:
 
 
 # ---------------------------------------------------------------------- resource limits
-def refused(call, match):
-    """``call()`` raises ResourceLimitExceeded within a second, the estimate in the message."""
-    start = time.perf_counter()
-    with pytest.raises(ResourceLimitExceeded, match=match) as info:
-        call()
-    assert time.perf_counter() - start < 1.0
-    assert "over the limit of" in str(info.value) and not info.value.estimate <= info.value.limit
-    return info.value
 
 
 def test_huge_nlps_are_refused_before_they_are_built(waypoints, panda_limits, panda):

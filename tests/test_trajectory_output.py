@@ -10,11 +10,12 @@ import time
 import numpy as np
 import pinocchio as pin
 import pytest
+from refusals import refused
 
 import manip
 from manip import trajectory as tr
 from manip.cli import main
-from manip.errors import InvalidInput, ResourceLimitExceeded
+from manip.errors import InvalidInput
 from manip.safety import resource_limits
 
 
@@ -270,14 +271,6 @@ def test_traj_line_out_of_reach_exits_1_with_the_problem(capsys, tmp_path):
 
 
 # ---------------------------------------------------------------------- resource limits
-def refused(call, match):
-    """``call()`` raises ResourceLimitExceeded within a second, the estimate in the message."""
-    start = time.perf_counter()
-    with pytest.raises(ResourceLimitExceeded, match=match) as info:
-        call()
-    assert time.perf_counter() - start < 1.0
-    assert "over the limit of" in str(info.value) and not info.value.estimate <= info.value.limit
-    return info.value
 
 
 def test_long_or_dense_records_are_refused_before_sampling(puma):
