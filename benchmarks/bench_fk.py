@@ -3,7 +3,7 @@
 Poses of the tool frame at 100 000 random configurations (``--quick``: 10 000), one core, for the
 PUMA 560 (built-in D-H arm) and example-robot-data's Panda. Methods:
 
-* ``manip compiled`` / ``manip numpy``: :func:`manip.batch_fk.fk_batch` (output allocation
+* ``manip compiled`` / ``manip numpy``: :func:`manip.kinematics.batch.fk_batch` (output allocation
   included);
 * ``pinocchio loop``: a Python loop over ``pinocchio.forwardKinematics`` +
   ``updateFramePlacement`` writing each pose into an ``(N, 4, 4)`` array (the ratios are against
@@ -55,10 +55,10 @@ from typing import Any  # noqa: E402
 import numpy as np  # noqa: E402
 import pinocchio as pin  # noqa: E402
 
-import manip.batch_fk as bf  # noqa: E402
+import manip.kinematics.batch as bf  # noqa: E402
 from manip.codegen.c_emit import batch_source  # noqa: E402
 from manip.codegen.trace import trace_frame  # noqa: E402
-from manip.robot import Robot, load  # noqa: E402
+from manip.model.robot import Robot, load  # noqa: E402
 
 ROBOTS = ("puma560", "erd:panda")
 RTB_MODELS = {"puma560": ("DH", "Puma560"), "erd:panda": ("", "Panda")}

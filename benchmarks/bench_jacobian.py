@@ -4,7 +4,7 @@ For 100 000 random configurations (``--quick``: 10 000) of the PUMA 560 (built-i
 Jacobian: ``w = |det J|``) and example-robot-data's Panda (6 × 7: ``w = sqrt(det(J Jᵀ))``), one
 core, the tool frame's geometric Jacobian and its manipulability ``w``. Methods:
 
-* ``manip compiled`` / ``manip numpy``: :func:`manip.batch_fk.jacobian_batch` (poses and
+* ``manip compiled`` / ``manip numpy``: :func:`manip.kinematics.batch.jacobian_batch` (poses and
   LOCAL_WORLD_ALIGNED Jacobians, output allocation included), then ``w`` for the whole batch by
   the fastest vectorised numpy method of the table printed first (``manipulability methods``,
   measured in the same run on the same Jacobians);
@@ -58,8 +58,8 @@ from typing import Any  # noqa: E402
 import numpy as np  # noqa: E402
 import pinocchio as pin  # noqa: E402
 
-import manip.batch_fk as bf  # noqa: E402
-from manip.robot import Robot, load  # noqa: E402
+import manip.kinematics.batch as bf  # noqa: E402
+from manip.model.robot import Robot, load  # noqa: E402
 
 ROBOTS = ("puma560", "erd:panda")
 RTB_MODELS = {"puma560": ("DH", "Puma560"), "erd:panda": ("", "Panda")}

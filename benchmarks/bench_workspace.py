@@ -50,8 +50,8 @@ from typing import Any  # noqa: E402
 import numpy as np  # noqa: E402
 import pinocchio as pin  # noqa: E402
 
-import manip.batch_fk as bf  # noqa: E402
-from manip.robot import Robot, load  # noqa: E402
+import manip.kinematics.batch as bf  # noqa: E402
+from manip.model.robot import Robot, load  # noqa: E402
 from manip.workspace import WorkspaceResult, compute_workspace, sample_configurations  # noqa: E402
 
 ROBOTS = ("puma560", "erd:panda")

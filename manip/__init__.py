@@ -16,7 +16,7 @@ __version__ = "0.1.0"
 import importlib
 from typing import TYPE_CHECKING, Any
 
-from .errors import (
+from manip.errors import (
     FrameNotFound,
     InvalidDHTable,
     InvalidInput,
@@ -30,37 +30,37 @@ from .errors import (
 
 # The heavy parts (Pinocchio, coal, CasADi, yourdfpy/trimesh) load on first use, so that
 # ``import manip`` and the command line start fast and an early Ctrl-C is a clean interrupt.
-_LAZY_MODULES = (
-    "catalog",
-    "dh",
-    "jacobians",
-    "kinematics",
-    "propagation",
-    "singularity",
-    "spatial",
-)
+_LAZY_MODULES = {
+    "catalog": "description.catalog",
+    "dh": "description.dh",
+    "jacobians": "kinematics.jacobians",
+    "kinematics": "kinematics",
+    "propagation": "kinematics.propagation",
+    "singularity": "singularity",
+    "spatial": "spatial",
+}
 _LAZY_NAMES = {
-    "DHLink": "dh",
-    "DHTable": "dh",
-    "load_table": "dh",
-    "table_from_dict": "dh",
-    "jacobian": "jacobians",
-    "jacobian_batch": "jacobians",
-    "joint_torques": "jacobians",
+    "DHLink": "description.dh",
+    "DHTable": "description.dh",
+    "load_table": "description.dh",
+    "table_from_dict": "description.dh",
+    "jacobian": "kinematics.jacobians",
+    "jacobian_batch": "kinematics.jacobians",
+    "joint_torques": "kinematics.jacobians",
     "fk": "kinematics",
     "fk_batch": "kinematics",
     "frame_poses": "kinematics",
     "link_poses": "kinematics",
-    "Robot": "robot",
-    "from_dh": "robot",
-    "from_urdf": "robot",
-    "load": "robot",
+    "Robot": "model.robot",
+    "from_dh": "model.robot",
+    "from_urdf": "model.robot",
+    "load": "model.robot",
 }
 
 
 def __getattr__(name: str) -> Any:
     if name in _LAZY_MODULES:
-        return importlib.import_module(f".{name}", __name__)
+        return importlib.import_module(f".{_LAZY_MODULES[name]}", __name__)
     if name in _LAZY_NAMES:
         module = importlib.import_module(f".{_LAZY_NAMES[name]}", __name__)
         value = getattr(module, name)
@@ -74,11 +74,12 @@ def __dir__() -> list[str]:
 
 
 if TYPE_CHECKING:
-    from . import catalog, dh, jacobians, kinematics, propagation, singularity, spatial
-    from .dh import DHLink, DHTable, load_table, table_from_dict
-    from .jacobians import jacobian, jacobian_batch, joint_torques
-    from .kinematics import fk, fk_batch, frame_poses, link_poses
-    from .robot import Robot, from_dh, from_urdf, load
+    from manip import kinematics, singularity, spatial
+    from manip.description import catalog, dh
+    from manip.description.dh import DHLink, DHTable, load_table, table_from_dict
+    from manip.kinematics import fk, fk_batch, frame_poses, jacobians, link_poses, propagation
+    from manip.kinematics.jacobians import jacobian, jacobian_batch, joint_torques
+    from manip.model.robot import Robot, from_dh, from_urdf, load
 
 __all__ = [
     "DHLink",

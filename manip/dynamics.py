@@ -30,7 +30,8 @@ have ``nv`` values. A single sample in gives a 1-D result, ``N`` samples an ``(N
 3-vector that gravity in the base frame. Effort limits are the model's ``effortLimit`` (``inf``,
 and a ratio of 0, where the robot has none: the D-H tables give them only when published).
 
-Inertias of the generated D-H arms. :mod:`manip.urdf_writer` dresses a D-H table with solid
+Inertias of the generated D-H arms. :mod:`manip.description.urdf_writer` dresses a D-H table with
+solid
 primitives (a housing cylinder on each revolute axis, rods along the common normals and offsets
 that stop at the housings, radius 3.5 % of the arm's summed lengths at the base tapering to 65 % of
 it at the tool) at 2000 kg/m³, three quarters of aluminium's density. Compared with published and
@@ -90,12 +91,12 @@ import numpy as np
 import pinocchio as pin
 from numpy.typing import ArrayLike
 
-from .errors import InvalidInput
-from .robot import Robot
-from .safety import quote, require_count, require_memory
-from .safety.budget import format_count
-from .spatial import FloatArray
-from .validate import (
+from manip.errors import InvalidInput
+from manip.model.robot import Robot
+from manip.safety import quote, require_count, require_memory
+from manip.safety.budget import format_count
+from manip.spatial import FloatArray
+from manip.validate import (
     choice,
     grid_shape,
     integer,
@@ -798,8 +799,8 @@ class GravityMap:
         Path(path).write_text(json.dumps(self.to_dict(), allow_nan=False) + "\n", encoding="utf-8")
 
     def save_png(self, path: str | Path, joints: list[int] | None = None) -> None:
-        """Write the heat maps of :func:`manip.plots.gravity_map_figure` as PNG."""
-        from .plots import gravity_map_figure, png_bytes
+        """Write the heat maps of :func:`manip.render.figures.gravity_map_figure` as PNG."""
+        from manip.render.figures import gravity_map_figure, png_bytes
 
         Path(path).write_bytes(png_bytes(gravity_map_figure(self, joints)))
 

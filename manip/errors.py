@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 from difflib import get_close_matches
+from typing import Any
 
 
 def _short(name: str, limit: int = 60) -> str:
@@ -179,3 +180,55 @@ class CompilerNotFound(CompiledBackendError):
 class CompilationFailed(CompiledBackendError):
     """Generated code did not build, load or pass its check (the message says which, with the
     end of the compiler's output)."""
+
+
+class UnsupportedJoint(InvalidInput):
+    """A joint the kinematic trace (or a kernel built on it) does not support.
+
+    Attributes:
+        joint: The joint's name in the model.
+        type: Pinocchio's joint model name without ``JointModel`` (``"Spherical"``).
+        family: Its family in :mod:`manip.model.joints`, or ``None`` when the table does not
+            know it.
+    """
+
+    def __init__(
+        self, joint: str, type_: str, family: str | None, supported: Iterable[str] = ()
+    ) -> None:
+        self.joint, self.type, self.family = joint, type_, family
+        listed = f" (traced families: {', '.join(supported)})" if supported else ""
+        super().__init__(
+            f"joint {joint!r} has type {type_}, which the kinematic trace does not support{listed}"
+        )
+
+
+class RepresentationSingular(ManipError):
+    """An orientation representation has no rates at this orientation (e.g. pitch = ±90°)."""
+
+
+class CartesianPathError(ManipError):
+    """A Cartesian path cannot be followed (``strict=True``); carries the problem and result.
+
+    Attributes:
+        problem: The first problem (a :class:`manip.trajectory.cartesian.CartesianProblem`).
+        result: The whole :class:`manip.trajectory.cartesian.CartesianTrajectory`.
+    """
+
+    def __init__(self, problem: Any, result: Any) -> None:
+        super().__init__(problem.message)
+        self.problem = problem
+        self.result = result
+
+
+class TimingInfeasible(ManipError):
+    """No timing of the path meets the limits (e.g. gravity alone exceeds a torque limit).
+
+    Attributes:
+        s: Path parameter where the problem was found (or ``nan``).
+        reason: One sentence.
+    """
+
+    def __init__(self, reason: str, s: float = float("nan")) -> None:
+        super().__init__(reason)
+        self.reason = reason
+        self.s = s

@@ -1,7 +1,8 @@
 """Singularity measures, classification, ellipsoids and maps (REFERENCE chapter 5).
 
 Every measure is taken in a **task space**: the rows of the ``"aligned"`` Jacobian (Craig's
-``^0 J``) that the task keeps (:data:`~manip.jacobians.TASK_ROWS`): ``full`` (vx, vy, vz, ωx, ωy,
+``^0 J``) that the task keeps (:data:`~manip.kinematics.jacobians.TASK_ROWS`): ``full`` (vx, vy,
+vz, ωx, ωy,
 ωz), ``position``, ``orientation``, ``planar`` (vx, vy, ωz) or ``planar-position`` (vx, vy). By
 default an arm whose motion stays in the base XY plane uses its plane (``planar-position`` with
 two joints, ``planar`` with more: the 2R arm's singularity lives in its 2 × 2 positional
@@ -52,13 +53,13 @@ import numpy as np
 import pinocchio as pin
 from numpy.typing import ArrayLike
 
-from .errors import InvalidInput
-from .jacobians import TASK_ROWS, jacobian, poses_and_jacobians
-from .robot import Robot
-from .safety import quote, require_count, require_memory
-from .safety.budget import format_count
-from .spatial import FloatArray
-from .validate import (
+from manip.errors import InvalidInput
+from manip.kinematics.jacobians import TASK_ROWS, jacobian, poses_and_jacobians
+from manip.model.robot import Robot
+from manip.safety import quote, require_count, require_memory
+from manip.safety.budget import format_count
+from manip.spatial import FloatArray
+from manip.validate import (
     choice,
     fits,
     grid_shape,
@@ -623,7 +624,7 @@ class SingularityMap:
 
     def save_png(self, path: str | Path, measure: str = "inverse_condition") -> None:
         """Heat map of a measure with the singular curves and points drawn (matplotlib)."""
-        from .plots import singularity_map_figure
+        from manip.render.figures import singularity_map_figure
 
         fig = singularity_map_figure(self, measure)
         fig.savefig(path, dpi=110)

@@ -109,14 +109,14 @@ import casadi as ca
 import numpy as np
 import pinocchio as pin
 
-from .codegen import casadi_compile, toolchain
-from .codegen.casadi_lower import CasadiLowering, SXPose
-from .codegen.errors import CompilationFailed, CompilerNotFound
-from .codegen.graph import SNAP, snap
-from .codegen.trace import KinematicTracer, UnsupportedJoint, traced_kind
-from .errors import FrameNotFound, InvalidInput
-from .model.joints import JointKind
-from .spatial import FloatArray
+from manip.codegen import casadi_compile, toolchain
+from manip.codegen.casadi_lower import CasadiLowering, SXPose
+from manip.codegen.errors import CompilationFailed, CompilerNotFound
+from manip.codegen.graph import SNAP, snap
+from manip.codegen.trace import KinematicTracer, UnsupportedJoint, traced_kind
+from manip.errors import FrameNotFound, InvalidInput
+from manip.model.joints import JointKind
+from manip.spatial import FloatArray
 
 __all__ = [
     "BACKENDS",
@@ -1224,7 +1224,8 @@ def mirror(robot_or_model: Any) -> SymbolicModel:
     """The CasADi mirror of a Robot (cached in ``robot.cache``) or of a bare Pinocchio model.
 
     Args:
-        robot_or_model: A :class:`~manip.robot.Robot` (its tool frame becomes the default frame)
+        robot_or_model: A :class:`~manip.model.robot.Robot` (its tool frame becomes the default
+        frame)
             or a :class:`pinocchio.Model` (a new mirror each call).
 
     Returns:

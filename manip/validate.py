@@ -24,9 +24,9 @@ from typing import Any
 
 import numpy as np
 
-from .errors import InvalidInput
-from .safety import current_limits, quote, require_memory
-from .spatial import FloatArray
+from manip.errors import InvalidInput
+from manip.safety import current_limits, quote, require_memory
+from manip.spatial import FloatArray
 
 #: Bytes one number takes at the peak of writing it to a JSON file: a Python float in a list
 #: (32), the cleaned copy of the list (8), the encoder's chunk for it (≈ 75: a ``str`` object

@@ -25,7 +25,7 @@ import manip
 from manip import ik
 from manip.ik.analytic import analytic_solutions
 from manip.kinematics import fk, fk_batch
-from manip.plots import _pyplot
+from manip.render.figures import _pyplot
 from manip.spatial import rot_x, transform
 
 

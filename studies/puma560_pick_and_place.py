@@ -35,6 +35,7 @@ import manip
 from manip import dynamics
 from manip import trajectory as tr
 from manip.ik.analytic import analytic_solutions
+from manip.io import write_trajectory
 from manip.kinematics import fk
 from manip.spatial import rot_x, transform
 
@@ -215,8 +216,8 @@ def main(out: Path) -> None:
         dt=0.01,
         extra={"study": "puma560_pick_and_place"},
     )
-    tr.write_trajectory(record, out / "cycle.json")
-    tr.write_trajectory(
+    write_trajectory(record, out / "cycle.json")
+    write_trajectory(
         tr.trajectory_record(robot, transfer, limits=limits, payload=PART), out / "transfer.png"
     )
     print(f"\nwrote {out / 'cycle.json'} and {out / 'transfer.png'}")

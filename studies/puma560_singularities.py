@@ -22,7 +22,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 import manip
-from manip import catalog
+from manip.description import catalog
 from manip.singularity import (
     analyse,
     distribution,

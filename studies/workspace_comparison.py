@@ -36,8 +36,9 @@ from pathlib import Path
 import numpy as np
 
 import manip
-from manip import catalog, plots
-from manip.robot import Robot
+from manip.description import catalog
+from manip.model.robot import Robot
+from manip.render import figures as plots
 from manip.spatial import translation
 from manip.workspace import WorkspaceResult, compute_workspace
 

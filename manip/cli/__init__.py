@@ -20,7 +20,7 @@ from collections.abc import Sequence
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``manip`` command; returns the exit status."""
     try:
-        from .app import run_command_line
+        from manip.cli.app import run_command_line
 
         status = run_command_line(argv)
         sys.stdout.flush()  # a full disk or a closed pipe shows here, not at interpreter exit
@@ -49,7 +49,7 @@ def _discard_stdout() -> None:
 
 def build_parser():
     """The ``manip`` argument parser (see :func:`manip.cli.app.build_parser`)."""
-    from .app import build_parser as build
+    from manip.cli.app import build_parser as build
 
     return build()
 

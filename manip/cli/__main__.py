@@ -1,5 +1,5 @@
 """``python -m manip.cli``: the ``manip`` command."""
 
-from . import main
+from manip.cli import main
 
 raise SystemExit(main())

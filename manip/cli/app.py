@@ -13,15 +13,15 @@ import warnings
 from collections.abc import Callable, Sequence
 from contextlib import ExitStack
 
-from .. import __version__
-from ..errors import ManipError
-from ..safety import first_line
-from .common import Parser
+from manip import __version__
+from manip.cli.common import Parser
+from manip.errors import ManipError
+from manip.safety import first_line
 
 
 def build_parser() -> argparse.ArgumentParser:
     """The ``manip`` argument parser with every subcommand."""
-    from . import arm, scene, traj, workspace
+    from manip.cli import arm, scene, traj, workspace
 
     parser = Parser(
         prog="manip",
@@ -111,7 +111,7 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _limits_of(args: argparse.Namespace):
-    from ..safety import resource_limits
+    from manip.safety import resource_limits
 
     return resource_limits(
         memory=getattr(args, "max_memory", None), samples=getattr(args, "max_samples", None)

@@ -10,9 +10,7 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import InvalidInput
-from ..safety import describe_path, read_text, write_text, write_with
-from .common import (
+from manip.cli.common import (
     add_q,
     add_resource_options,
     add_robot_argument,
@@ -24,11 +22,13 @@ from .common import (
     q_text,
     to_json,
 )
+from manip.errors import InvalidInput
+from manip.safety import describe_path, read_text, write_text, write_with
 
 
 def cmd_robots(args: argparse.Namespace) -> int:
-    from .. import catalog
-    from ..robot import ERD_SETTINGS
+    from manip.description import catalog
+    from manip.model.robot import ERD_SETTINGS
 
     rows: list[dict[str, Any]] = []
     for name in catalog.ARMS:
@@ -109,7 +109,7 @@ def cmd_show(args: argparse.Namespace) -> int:
             )
         )
     if robot.dh is not None:
-        from ..spatial import matrix_to_rpy
+        from manip.spatial import matrix_to_rpy
 
         print(f"\n{robot.dh.convention} D-H table:")
         print(robot.dh.format())
@@ -156,8 +156,8 @@ def _robot_frame_q(args: argparse.Namespace):
 
 
 def cmd_fk(args: argparse.Namespace) -> int:
-    from ..kinematics import fk
-    from ..spatial import matrix_to_rpy
+    from manip.kinematics import fk
+    from manip.spatial import matrix_to_rpy
 
     robot, frame, q = _robot_frame_q(args)
     T = fk(robot, q, frame)
@@ -188,7 +188,7 @@ def cmd_fk(args: argparse.Namespace) -> int:
 
 
 def cmd_jacobian(args: argparse.Namespace) -> int:
-    from ..jacobians import jacobian
+    from manip.kinematics.jacobians import jacobian
 
     robot, frame, q = _robot_frame_q(args)
     J = jacobian(robot, q, frame, expressed_in=args.expressed_in)
@@ -214,7 +214,7 @@ def cmd_jacobian(args: argparse.Namespace) -> int:
 
 
 def cmd_singularity(args: argparse.Namespace) -> int:
-    from ..singularity import analyse
+    from manip.singularity import analyse
 
     robot, frame, q = _robot_frame_q(args)
     report = analyse(robot, q, task=args.task, frame=frame, tol=args.tol)
@@ -252,7 +252,7 @@ def cmd_singularity(args: argparse.Namespace) -> int:
 
 
 def cmd_singularity_map(args: argparse.Namespace) -> int:
-    from ..singularity import singularity_map
+    from manip.singularity import singularity_map
 
     out = output_file(args.output, args.force, (".png", ".json"))
     suffix = out.suffix.lower()
@@ -286,8 +286,8 @@ def cmd_singularity_map(args: argparse.Namespace) -> int:
 
 
 def cmd_ik(args: argparse.Namespace) -> int:
-    from .. import ik
-    from ..spatial import rpy_to_matrix, transform
+    from manip import ik
+    from manip.spatial import rpy_to_matrix, transform
 
     robot = load_robot(args)
     frame = args.frame if args.frame is not None else robot.tool_frame
@@ -352,7 +352,7 @@ def register(sub: Any) -> None:
     p.add_argument("--json", action="store_true", help="print JSON (SI units, radians)")
     p.set_defaults(func=cmd_fk)
 
-    from ..jacobians import REFERENCES, TASK_ROWS
+    from manip.kinematics.jacobians import REFERENCES, TASK_ROWS
 
     p = sub.add_parser("jacobian", help="geometric Jacobian of a frame (linear rows first)")
     add_robot_argument(p)
@@ -409,7 +409,7 @@ def register(sub: Any) -> None:
     add_resource_options(p)
     p.set_defaults(func=cmd_singularity_map)
 
-    from ..ik import SOLVERS
+    from manip.ik import SOLVERS
 
     p = sub.add_parser("ik", help="inverse kinematics for a pose of a frame")
     add_robot_argument(p)

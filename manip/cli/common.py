@@ -17,8 +17,8 @@ from typing import Any, NoReturn
 
 import numpy as np
 
-from ..errors import InvalidInput
-from ..safety import check_output_dir, check_output_file, quote
+from manip.errors import InvalidInput
+from manip.safety import check_output_dir, check_output_file, quote
 
 
 class Parser(argparse.ArgumentParser):
@@ -68,14 +68,14 @@ def add_robot_argument(p: argparse.ArgumentParser) -> None:
 
 def load_robot(args: argparse.Namespace, tool_frame: str | None = None):
     """The Robot named by ``args.robot`` (the only place the CLI turns a string into a Robot)."""
-    from ..robot import load
+    from manip.model.robot import load
 
     return load(args.robot, tool_frame=tool_frame, mesh_roots=getattr(args, "mesh_root", None))
 
 
 def add_resource_options(p: argparse.ArgumentParser) -> None:
     """``--max-memory`` and ``--max-samples``: the limits that guard against huge requests."""
-    from ..safety.budget import DEFAULT_MEMORY, DEFAULT_SAMPLES, format_bytes
+    from manip.safety.budget import DEFAULT_MEMORY, DEFAULT_SAMPLES, format_bytes
 
     p.add_argument(
         "--max-memory",
@@ -165,7 +165,7 @@ def per_joint(robot, values: Sequence[float] | None, deg: bool, option: str) -> 
 
 def pose_matrix(values: Sequence[float], deg: bool, option: str) -> np.ndarray:
     """A 4×4 pose from ``X Y Z ROLL PITCH YAW`` [m, rad or deg]."""
-    from ..spatial import rpy_to_matrix, transform
+    from manip.spatial import rpy_to_matrix, transform
 
     x, y, z, roll, pitch, yaw = values
     if not all(math.isfinite(v) for v in (x, y, z, roll, pitch, yaw)):

@@ -8,9 +8,15 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import InvalidInput
-from ..scene.options import COLOR_BY, CUTS
-from .common import add_resource_options, add_robot_argument, load_robot, output_file, parse_q
+from manip.cli.common import (
+    add_resource_options,
+    add_robot_argument,
+    load_robot,
+    output_file,
+    parse_q,
+)
+from manip.errors import InvalidInput
+from manip.render.scene.options import COLOR_BY, CUTS
 
 #: Sample positions drawn at most by ``--workspace`` (≈ 1.5 MB of the page per 100 000).
 DEFAULT_POINTS = 100_000
@@ -108,8 +114,8 @@ def cmd_scene(args: argparse.Namespace) -> int:
     Raises:
         ManipError: bad input (the CLI prints it as one line and exits with status 2).
     """
-    from ..safety import describe_path
-    from ..scene.scene import Scene, load_trajectory_file, trajectory_samples
+    from manip.render.scene.scene import Scene, load_trajectory_file, trajectory_samples
+    from manip.safety import describe_path
 
     out = output_file(args.output, args.force, (".html", ".htm"))
     robot = load_robot(args)
@@ -128,7 +134,7 @@ def cmd_scene(args: argparse.Namespace) -> int:
     if trajectory is None or args.q:
         scene.add_configuration(q, frames=not args.no_frames)
     if args.workspace is not None:
-        from ..workspace import compute_workspace
+        from manip.workspace import compute_workspace
 
         reach = args.color_by == "reachability"
         result = compute_workspace(
@@ -152,7 +158,7 @@ def cmd_scene(args: argparse.Namespace) -> int:
     if args.ellipsoids:
         scene.add_ellipsoids(q)
     if args.singularity:
-        from ..singularity import nearest_singularity
+        from manip.singularity import nearest_singularity
 
         scene.add_singular_configurations([nearest_singularity(robot, q, seed=args.seed)])
     if trajectory is not None:

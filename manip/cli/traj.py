@@ -9,9 +9,7 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import InvalidInput
-from ..safety import write_with
-from .common import (
+from manip.cli.common import (
     add_resource_options,
     add_robot_argument,
     joint_values,
@@ -20,11 +18,13 @@ from .common import (
     per_joint,
     pose_matrix,
 )
+from manip.errors import InvalidInput
 
 
 def cmd_traj(args: argparse.Namespace) -> int:
-    from .. import trajectory as tr
-    from ..dynamics import Payload
+    from manip import trajectory as tr
+    from manip.dynamics import Payload
+    from manip.io import write_trajectory
 
     out = output_file(args.output, args.force, tr.OUTPUT_FORMATS)
     robot = load_robot(args)
@@ -112,7 +112,7 @@ def cmd_traj(args: argparse.Namespace) -> int:
     record = tr.trajectory_record(
         robot, trajectory, limits=limits, payload=payload, extra=extra, timings=args.timings
     )
-    write_with(out, lambda path: tr.write_trajectory(record, path), force=args.force)
+    write_trajectory(record, out, force=args.force)
     check = record.extra["limit_check"]
     print(
         f"{robot.name}: {record.method} trajectory, {record.duration:.4g} s, "

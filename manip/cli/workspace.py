@@ -6,14 +6,14 @@ import argparse
 import sys
 from typing import Any
 
-from ..safety import describe_path
-from .common import (
+from manip.cli.common import (
     add_resource_options,
     add_robot_argument,
     load_robot,
     output_dir,
     to_json,
 )
+from manip.safety import describe_path
 
 
 def _workspace_options(args: argparse.Namespace) -> dict[str, Any]:
@@ -26,7 +26,7 @@ def _workspace_options(args: argparse.Namespace) -> dict[str, Any]:
 
 
 def cmd_workspace(args: argparse.Namespace) -> int:
-    from ..workspace import compute_workspace
+    from manip.workspace import compute_workspace
 
     robot = load_robot(args)
     result = compute_workspace(
@@ -108,7 +108,7 @@ def cmd_workspace(args: argparse.Namespace) -> int:
 
 
 def cmd_report(args: argparse.Namespace) -> int:
-    from ..report import ReportOptions, write_report
+    from manip.render.report import ReportOptions, write_report
 
     out = output_dir(args.output, args.force)
     robot = load_robot(args)
@@ -134,7 +134,7 @@ def cmd_report(args: argparse.Namespace) -> int:
 
 def register(sub: Any) -> None:
     """Add this group's subcommands to the ``manip`` subparsers."""
-    from ..report import ReportOptions
+    from manip.render.report import ReportOptions
 
     defaults = ReportOptions()
     p = sub.add_parser("workspace", help="reachable and dexterous workspace by sampling")

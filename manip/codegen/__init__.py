@@ -19,9 +19,9 @@ does not load CasADi.
 
 from __future__ import annotations
 
-from .errors import CompilationFailed, CompiledBackendError, CompilerNotFound
-from .graph import SNAP, Expr, ExprPose, Graph, snap
-from .trace import (
+from manip.codegen.errors import CompilationFailed, CompiledBackendError, CompilerNotFound
+from manip.codegen.graph import SNAP, Expr, ExprPose, Graph, snap
+from manip.codegen.trace import (
     TRACED_FAMILIES,
     KinematicTracer,
     Trace,

@@ -13,10 +13,10 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
-from ..spatial import FloatArray
-from . import toolchain
-from .c_emit import ABI, ABI_SYMBOL, ENTRY_SINGLE, batch_source, entry_name
-from .trace import Trace
+from manip.codegen import toolchain
+from manip.codegen.c_emit import ABI, ABI_SYMBOL, ENTRY_SINGLE, batch_source, entry_name
+from manip.codegen.trace import Trace
+from manip.spatial import FloatArray
 
 __all__ = ["Kernel", "KIND", "load_batch_kernel", "compile_batch_kernel"]
 

@@ -25,7 +25,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Any
 
-from .trace import Trace
+from manip.codegen.trace import Trace
 
 __all__ = [
     "ABI",
@@ -164,7 +164,7 @@ def batch_source(trace: Trace, block: int = C_BLOCK) -> str:
     for a, k, e in trace.layout():
         body.append(f"        o{a}[{k}] = {_value(e)};")
     head = [
-        f"/* manip.batch_fk generated code (ABI {ABI}); {trace.structure} */",
+        f"/* manip.kinematics.batch generated code (ABI {ABI}); {trace.structure} */",
         "#include <stddef.h>",
         "#include <math.h>",
         "#if defined(MANIP_SIMD_MATH) && defined(__GLIBC__) && defined(__x86_64__) \\",

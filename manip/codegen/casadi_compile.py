@@ -14,8 +14,8 @@ from pathlib import Path
 import casadi as ca
 import numpy as np
 
-from . import toolchain
-from .errors import CompilationFailed, CompilerNotFound
+from manip.codegen import toolchain
+from manip.codegen.errors import CompilationFailed, CompilerNotFound
 
 __all__ = ["ABI", "KIND", "casadi_source", "agreement", "compile_function"]
 

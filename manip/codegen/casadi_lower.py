@@ -15,8 +15,8 @@ from typing import Any
 
 import casadi as ca
 
-from .graph import Expr, ExprPose, Graph, node_args
-from .trace import Trace
+from manip.codegen.graph import Expr, ExprPose, Graph, node_args
+from manip.codegen.trace import Trace
 
 __all__ = ["SXPose", "CasadiLowering", "trace_function"]
 

@@ -1,9 +1,9 @@
 """Errors of compiled kernels: the classes live in :mod:`manip.errors` with the rest of the
-hierarchy; re-exported here, by :mod:`manip.batch_fk` and by :mod:`manip.symbolic`."""
+hierarchy; re-exported here, by :mod:`manip.kinematics.batch` and by :mod:`manip.symbolic`."""
 
 from __future__ import annotations
 
-from ..errors import CompilationFailed, CompiledBackendError, CompilerNotFound
+from manip.errors import CompilationFailed, CompiledBackendError, CompilerNotFound
 
 __all__ = ["CompiledBackendError", "CompilerNotFound", "CompilationFailed", "backend_error"]
 

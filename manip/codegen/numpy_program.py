@@ -14,9 +14,9 @@ from typing import Any
 
 import numpy as np
 
-from ..spatial import FloatArray
-from .graph import node_args
-from .trace import Trace
+from manip.codegen.graph import node_args
+from manip.codegen.trace import Trace
+from manip.spatial import FloatArray
 
 __all__ = ["CHUNK", "NumpyProgram"]
 

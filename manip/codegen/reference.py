@@ -9,8 +9,8 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 
-from ..spatial import FloatArray
-from .batch_kernel import Kernel
+from manip.codegen.batch_kernel import Kernel
+from manip.spatial import FloatArray
 
 __all__ = [
     "pose_loop",

@@ -2,7 +2,7 @@
 
 Compiled kernels go through :func:`compile_cached` (today the batch FK and Jacobian kernels and
 the compiled CasADi functions; the batch IK kernel and the TOPP passes still build through
-compatibility aliases of :mod:`manip.batch_fk` and move here next):
+compatibility aliases of :mod:`manip.kinematics.batch` and move here next):
 
 1. **Find** the compiler (:func:`find_compiler`): ``$CC`` when set (split like a shell; a
    program that cannot be found means no compiler), else the first of ``cc``, ``gcc``,
@@ -45,7 +45,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Generic, TypeVar
 
-from .errors import CompilationFailed, CompilerNotFound
+from manip.codegen.errors import CompilationFailed, CompilerNotFound
 
 __all__ = [
     "VECTOR_FLAGS",

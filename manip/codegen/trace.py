@@ -32,9 +32,9 @@ from dataclasses import dataclass
 
 import pinocchio as pin
 
-from ..errors import InvalidInput
-from ..model.joints import JointKind, joint_kind
-from .graph import Expr, ExprPose, Graph, live_nodes, rotation, snap
+from manip.codegen.graph import Expr, ExprPose, Graph, live_nodes, rotation, snap
+from manip.errors import InvalidInput, UnsupportedJoint
+from manip.model.joints import JointKind, joint_kind
 
 __all__ = [
     "TRACED_FAMILIES",
@@ -59,24 +59,6 @@ JACOBIAN_REFERENCES = ("aligned", "world", "local")
 POSE_PAD = (0.0, 0.0, 0.0, 1.0)
 
 
-class UnsupportedJoint(InvalidInput):
-    """A joint the trace does not build expressions for supports the expression asked for.
-
-    Attributes:
-        joint: The joint's name in the model.
-        type: Pinocchio's joint model name without ``JointModel`` (``"Spherical"``).
-        family: Its family in :mod:`manip.model.joints`, or ``None`` when the table does not
-            know it.
-    """
-
-    def __init__(self, joint: str, type_: str, family: str | None) -> None:
-        self.joint, self.type, self.family = joint, type_, family
-        super().__init__(
-            f"joint {joint!r} has type {type_}, which the kinematic trace does not support "
-            f"(traced families: {', '.join(TRACED_FAMILIES)})"
-        )
-
-
 def traced_kind(model: pin.Model, j: int) -> JointKind:
     """The :class:`~manip.model.joints.JointKind` of joint ``j`` when the trace supports it.
 
@@ -91,7 +73,9 @@ def traced_kind(model: pin.Model, j: int) -> JointKind:
         kind = None
     if kind is None or kind.family not in TRACED_FAMILIES:
         short = joint.shortname().removeprefix("JointModel")
-        raise UnsupportedJoint(str(model.names[j]), short, None if kind is None else kind.family)
+        raise UnsupportedJoint(
+            str(model.names[j]), short, None if kind is None else kind.family, TRACED_FAMILIES
+        )
     return kind
 
 

@@ -26,13 +26,9 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..errors import InvalidInput
-from ..robot import Robot
-from ..safety import quote, require_count, require_memory
-from ..spatial import FloatArray
-from ..validate import choice, integer, number, positive, real_array
-from .numeric import FastOptions, random_starts, solve_fast
-from .result import (
+from manip.errors import InvalidInput
+from manip.ik.numeric import FastOptions, random_starts, solve_fast
+from manip.ik.result import (
     TOL_ORIENTATION,
     TOL_POSITION,
     IKResult,
@@ -41,6 +37,10 @@ from .result import (
     pose_errors,
     wrap_into_limits,
 )
+from manip.model.robot import Robot
+from manip.safety import quote, require_count, require_memory
+from manip.spatial import FloatArray
+from manip.validate import choice, integer, number, positive, real_array
 
 SOLVERS = ("fast", "casadi", "analytic")
 #: Methods of :func:`solve_all`.
@@ -125,7 +125,7 @@ def solve(
     choice(solver, "solver", SOLVERS)
     fid, name, q0 = _prepare(robot, frame, q0)
     if solver == "casadi":
-        from .constrained import solve_constrained
+        from manip.ik.constrained import solve_constrained
 
         return solve_constrained(robot, T, frame=name, q0=q0, **options)
     fast = _fast_options(options)
@@ -138,7 +138,7 @@ def solve(
 def _solve_analytic(
     robot: Robot, T: FloatArray, fid: int, frame: str, q0: FloatArray, options: FastOptions
 ) -> IKResult:
-    from .analytic import analytic_kind, analytic_reason, analytic_solutions
+    from manip.ik.analytic import analytic_kind, analytic_reason, analytic_solutions
 
     kind = analytic_kind(robot, frame)
     if kind is None:
@@ -194,7 +194,7 @@ def starts_bytes(robot: Robot, frame_id: int, rows: float, fast: FastOptions) ->
     """Bytes of ``rows`` IK starts solved in one kernel call: the starts, their targets and
     the converged candidates (8 (16 + 2 nq) + 112 per row) plus the kernel's rows
     (:func:`manip.ik.kernel.batch_bytes` on the backend that will run)."""
-    from .kernel import batch_bytes
+    from manip.ik.kernel import batch_bytes
 
     kernel = batch_bytes(robot.model, frame_id, rows, cache=robot.cache, backend=fast.backend)
     return float(rows) * (8 * (16 + 2 * robot.nq) + 112) + kernel
@@ -249,12 +249,12 @@ def solve_all(
     if method == "multistart":
         check_starts(robot, fid, starts, fast, f"{starts:,} IK starts")
     if method == "analytic":
-        from .analytic import analytic_solutions
+        from manip.ik.analytic import analytic_solutions
 
         candidates = analytic_solutions(robot, T, frame=name, within_limits=True)
         iterations = 0
     else:
-        from .numeric import kernel_solve
+        from manip.ik.numeric import kernel_solve
 
         rng = np.random.default_rng(fast.seed)
         seeds = np.vstack([q0[None, :], random_starts(robot, rng, starts - 1)])
@@ -334,7 +334,7 @@ def solve_batch(
             starts (:func:`check_starts`: all N first, then ``2^r`` per unsolved target in
             retry round r) over either limit; each round is checked before it is drawn.
     """
-    from .numeric import kernel_solve
+    from manip.ik.numeric import kernel_solve
 
     Ts = _targets(Ts)
     fid, name, _ = _prepare(robot, frame, None)

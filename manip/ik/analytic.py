@@ -48,13 +48,13 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..dh import DHTable
-from ..errors import InvalidInput
-from ..kinematics import fk
-from ..robot import LIMIT_TOLERANCE, Robot
-from ..safety import quote
-from ..spatial import FloatArray, check_transform, rot_x, rot_z, transform
-from ..validate import real_array
+from manip.description.dh import DHTable
+from manip.errors import InvalidInput
+from manip.kinematics import fk
+from manip.model.robot import LIMIT_TOLERANCE, Robot
+from manip.safety import quote
+from manip.spatial import FloatArray, check_transform, rot_x, rot_z, transform
+from manip.validate import real_array
 
 #: Kinds of closed form, as returned by :func:`analytic_kind`.
 ANALYTIC_KINDS: tuple[str, ...] = ("pieper", "stanford", "planar2r", "planar3r")

@@ -43,13 +43,13 @@ import casadi as ca
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..errors import InvalidInput
-from ..robot import Robot
-from ..safety import quote, require_count
-from ..spatial import FloatArray
-from ..validate import integer, number, pair, positive, real_array
-from .numeric import random_starts
-from .result import TOL_ORIENTATION, TOL_POSITION, IKResult, check_target
+from manip.errors import InvalidInput
+from manip.ik.numeric import random_starts
+from manip.ik.result import TOL_ORIENTATION, TOL_POSITION, IKResult, check_target
+from manip.model.robot import Robot
+from manip.safety import quote, require_count
+from manip.spatial import FloatArray
+from manip.validate import integer, number, pair, positive, real_array
 
 #: IPOPT settings shared by both phases.
 IPOPT_OPTIONS: dict[str, Any] = {
@@ -187,7 +187,7 @@ def solve_constrained(
         ResourceLimitExceeded: the IPOPT iterations ``max_restarts`` allows (both phases'
             ``max_iter`` per start) over the sample limit.
     """
-    from ..symbolic import mirror
+    from manip.symbolic import mirror
 
     begin = time.perf_counter()
     if robot.nq != robot.nv:
@@ -345,7 +345,7 @@ def _fast_seed(
 ) -> FloatArray:
     """The fast solver's configuration for T from ``start`` (its restarts included; the
     closest one when it did not converge)."""
-    from .numeric import FastOptions, solve_fast
+    from manip.ik.numeric import FastOptions, solve_fast
 
     options = FastOptions(
         tol_position=tol_position, tol_orientation=tol_orientation, position_only=position_only

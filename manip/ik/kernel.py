@@ -11,7 +11,7 @@ The iteration (identical in both backends and in the test suite's Pinocchio refe
 * Error ``e = [p_t − p; log3(R_t Rᵀ)]`` [m; rad], both in world axes (``m = 6`` rows; with
   ``position_only`` only the first 3); ``f = ‖diag(w) e‖²`` with task weights ``w`` (default
   ones). The Jacobian is the frame's LOCAL_WORLD_ALIGNED one, traced with the pose by
-  :mod:`manip.batch_fk` (straight-line code, constants folded).
+  :mod:`manip.kinematics.batch` (straight-line code, constants folded).
 * log3: ``θ = atan2(‖v‖/2, (tr R − 1)/2)`` (cosine clamped) with ``v`` the antisymmetric part;
   vector ``θ/(2 sin θ) · v``, or, when ``cos θ <`` :data:`LOG3_SYMMETRIC_BELOW`, ``θ a`` with the
   axis from the symmetric part (largest diagonal entry first, sign from ``v``), so it is exact
@@ -39,14 +39,15 @@ The iteration (identical in both backends and in the test suite's Pinocchio refe
   joints with ``nq == nv`` (continuous and planar joints have none), infinite ones allowed.
 
 Backends. ``"compiled"``: the C source (pose + Jacobian from
-:func:`manip.batch_fk.c_point_statements`, log3, the clamped LM step with fixed-size Cholesky,
+:func:`manip.kinematics.batch.c_point_statements`, log3, the clamped LM step with fixed-size
+Cholesky,
 integration, row checks) is built with the system C compiler (``$CC`` or ``cc``/``gcc``/``clang``;
 flag sets :data:`C_FLAGS`), cached in ``$MANIP_CACHE_DIR/ik_kernel`` under a hash of the source,
 the compiler, the flags and the processor, loaded once per process, and verified before first use
 (pose and Jacobian against Pinocchio, log3 near 0 and π against :func:`log3_batch`, a few LM rows
 against the numpy backend: same decisions, q to 1e-9). ``"numpy"``: the same iteration, one
 vectorised step per iteration over the active rows, with poses and Jacobians from
-:func:`manip.batch_fk.jacobian_batch` (compiled when available, else its numpy program).
+:func:`manip.kinematics.batch.jacobian_batch` (compiled when available, else its numpy program).
 ``"auto"``: compiled when it builds, else numpy, silently. Frames behind a joint type other than
 those above (spherical, free-flyer, …) are refused with :class:`~manip.errors.InvalidInput`. Rows
 that do not converge near a limit or a singularity amplify rounding by ≈ 1/λ², so the backends can
@@ -98,11 +99,11 @@ import numpy as np
 import pinocchio as pin
 from numpy.typing import ArrayLike
 
-from .. import batch_fk as bf
-from ..errors import InvalidInput
-from ..safety import quote, require_count, require_memory
-from ..spatial import FloatArray
-from ..validate import fits, real_array
+from manip.errors import InvalidInput
+from manip.kinematics import batch as bf
+from manip.safety import quote, require_count, require_memory
+from manip.spatial import FloatArray
+from manip.validate import fits, real_array
 
 __all__ = [
     "BACKENDS",
@@ -942,7 +943,7 @@ _LOCK = threading.Lock()
 
 def cache_dir() -> Path:
     """Where compiled IK kernels are kept: ``$MANIP_CACHE_DIR/ik_kernel`` (next to
-    :func:`manip.batch_fk.cache_dir`)."""
+    :func:`manip.kinematics.batch.cache_dir`)."""
     return bf.cache_dir().parent / "ik_kernel"
 
 

@@ -17,12 +17,12 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
-from ..errors import InvalidInput
-from ..robot import Robot
-from ..safety import quote, require_count, require_memory
-from ..spatial import FloatArray
-from ..validate import fits, flag, integer, positive
-from .result import TOL_ORIENTATION, TOL_POSITION, IKResult, pose_errors
+from manip.errors import InvalidInput
+from manip.ik.result import TOL_ORIENTATION, TOL_POSITION, IKResult, pose_errors
+from manip.model.robot import Robot
+from manip.safety import quote, require_count, require_memory
+from manip.spatial import FloatArray
+from manip.validate import fits, flag, integer, positive
 
 
 @dataclass(frozen=True)
@@ -80,7 +80,7 @@ class FastOptions:
         ``max_restarts`` starts: the seeded table and one fresh round) exceed the sample limit,
         or whose restart table and kernel rows (numpy's figure,
         :func:`~manip.ik.kernel.row_bytes`) exceed the memory limit."""
-        from .kernel import row_bytes  # the kernel module loads when a solve needs it
+        from manip.ik.kernel import row_bytes  # the kernel module loads when a solve needs it
 
         iterations = (1.0 + 2.0 * self.max_restarts) * max(self.max_iter, 1)
         rows = max(self.max_restarts, 1)
@@ -127,7 +127,7 @@ def kernel_solve(
 ):
     """One call of the batch DLS kernel (rows = (target, start) pairs; rows of one ``groups``
     label stop once one of them converges)."""
-    from .kernel import dls_batch
+    from manip.ik.kernel import dls_batch
 
     return dls_batch(
         robot.model,

@@ -10,10 +10,10 @@ import numpy as np
 import pinocchio as pin
 from numpy.typing import ArrayLike
 
-from ..errors import InvalidInput
-from ..robot import Robot
-from ..spatial import FloatArray
-from ..validate import real_array
+from manip.errors import InvalidInput
+from manip.model.robot import Robot
+from manip.spatial import FloatArray
+from manip.validate import real_array
 
 #: Default tolerances of a solved target: position [m], orientation [rad].
 TOL_POSITION = 1e-6

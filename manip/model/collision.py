@@ -22,9 +22,9 @@ from typing import Any
 import numpy as np
 import pinocchio as pin
 
-from ..errors import InvalidInput
-from ..safety import quote
-from ..safety.budget import require_count
+from manip.errors import InvalidInput
+from manip.safety import quote
+from manip.safety.budget import require_count
 
 
 @dataclass(frozen=True)
@@ -41,7 +41,7 @@ class CollisionWorld:
     Args:
         model: The robot's kinematic model.
         collision_model: Its collision geometry with the self-collision pairs to check (see
-            :func:`manip.robot.set_self_collision_pairs`); copied, never changed.
+            :func:`manip.model.robot.set_self_collision_pairs`); copied, never changed.
         obstacles: World-fixed obstacles: ``GeometryObject`` (joint 0) or ``(coal geometry,
             4×4 pose)`` pairs, or a ``GeometryModel`` of such objects.
         self_collision: Whether the robot's own pairs are checked.
@@ -246,7 +246,8 @@ def _pair_object(item: Any, k: int, used: set[str]) -> pin.GeometryObject:
 
 
 def robot_world(robot: Any, obstacles: Sequence[Any] = (), *, self_collision: bool = True):
-    """The collision world of a :class:`~manip.robot.Robot` (its model and collision geometry)."""
+    """The collision world of a :class:`~manip.model.robot.Robot` (its model and collision
+    geometry)."""
     return CollisionWorld(
         robot.model, robot.collision_model, obstacles, self_collision=self_collision
     )

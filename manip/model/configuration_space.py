@@ -22,9 +22,9 @@ import numpy as np
 import pinocchio as pin
 from numpy.typing import ArrayLike
 
-from ..errors import InvalidInput
-from ..safety import quote
-from .joints import JointKind, joint_kinds
+from manip.errors import InvalidInput
+from manip.model.joints import JointKind, joint_kinds
+from manip.safety import quote
 
 #: Position limits beyond this count as none (a URDF without limits, a hand-built model).
 UNBOUNDED = 1e6

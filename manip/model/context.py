@@ -1,6 +1,6 @@
 """Per-thread scratch space of a robot, Pinocchio's way: the model is constant, data is scratch.
 
-A :class:`~manip.robot.Robot` is immutable and picklable (studies send robots to worker
+A :class:`~manip.model.robot.Robot` is immutable and picklable (studies send robots to worker
 processes). What analyses write while they run lives elsewhere:
 
 * a :class:`RobotContext` per thread: ``pinocchio.Data`` and ``GeometryData`` (so that threads

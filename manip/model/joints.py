@@ -27,7 +27,7 @@ from functools import lru_cache
 import numpy as np
 import pinocchio as pin
 
-from ..errors import InvalidInput
+from manip.errors import InvalidInput
 
 #: The families, in the order of the table above.
 FAMILIES = (

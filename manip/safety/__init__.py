@@ -12,7 +12,7 @@ every public reader uses these pieces instead of its own:
 
 from __future__ import annotations
 
-from .budget import (
+from manip.safety.budget import (
     ResourceLimits,
     current_limits,
     format_bytes,
@@ -22,9 +22,16 @@ from .budget import (
     require_memory,
     resource_limits,
 )
-from .inputs import describe_path, load_json, load_yaml, parse_xml, read_bytes, read_text
-from .messages import first_line, native_stderr_captured, quote
-from .output import (
+from manip.safety.inputs import (
+    describe_path,
+    load_json,
+    load_yaml,
+    parse_xml,
+    read_bytes,
+    read_text,
+)
+from manip.safety.messages import first_line, native_stderr_captured, quote
+from manip.safety.output import (
     atomic_dir,
     atomic_path,
     check_output_dir,
@@ -33,7 +40,7 @@ from .output import (
     write_text,
     write_with,
 )
-from .paths import MeshResolver, confine, real, safe_filename
+from manip.safety.paths import MeshResolver, confine, real, safe_filename
 
 __all__ = [
     "MeshResolver",

@@ -22,7 +22,7 @@ from contextlib import contextmanager
 from contextvars import ContextVar
 from dataclasses import dataclass, replace
 
-from ..errors import InvalidInput, ResourceLimitExceeded
+from manip.errors import InvalidInput, ResourceLimitExceeded
 
 KiB = 1024
 MiB = 1024 * KiB

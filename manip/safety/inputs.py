@@ -18,9 +18,9 @@ import stat
 from pathlib import Path
 from typing import Any
 
-from ..errors import SpecFileError
-from .budget import require_file_size
-from .messages import first_line, quote
+from manip.errors import SpecFileError
+from manip.safety.budget import require_file_size
+from manip.safety.messages import first_line, quote
 
 #: Values a YAML document may expand to through its aliases (a robot file has a few hundred;
 #: an alias bomb of 500 bytes expands to billions).

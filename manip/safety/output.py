@@ -25,8 +25,8 @@ from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
-from ..errors import InvalidInput, OutputError, OutputExists
-from .inputs import describe_path
+from manip.errors import InvalidInput, OutputError, OutputExists
+from manip.safety.inputs import describe_path
 
 _TEMP_PREFIX = ".manip-"
 

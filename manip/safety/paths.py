@@ -19,8 +19,8 @@ from collections.abc import Iterable, Sequence
 from pathlib import Path
 from urllib.parse import unquote, urlsplit
 
-from ..errors import SpecFileError, UnsafePath
-from .inputs import describe_path
+from manip.errors import SpecFileError, UnsafePath
+from manip.safety.inputs import describe_path
 
 
 def real(path: str | Path) -> Path:

@@ -36,15 +36,15 @@ the quaternion conversions; everything else is the closed forms of the reference
 
 from __future__ import annotations
 
-from ..errors import TransformEquationError
-from .angle_axis import (
+from manip.errors import TransformEquationError
+from manip.spatial.angle_axis import (
     angle_axis_to_matrix,
     matrix_to_angle_axis,
     rotation_about_axis_through_point,
     rotation_exp,
     rotation_log,
 )
-from .angle_sets import (
+from manip.spatial.angle_sets import (
     ANGLE_SET_CONVENTIONS,
     AngleSetConvention,
     euler_to_matrix,
@@ -53,7 +53,7 @@ from .angle_sets import (
     parse_angle_set,
     rpy_to_matrix,
 )
-from .checks import (
+from manip.spatial.checks import (
     ANGLE_AXIS_ZERO_TOL,
     CAYLEY_TOL,
     DEGENERACY_TOL,
@@ -65,14 +65,14 @@ from .checks import (
     is_rotation,
     is_transform,
 )
-from .frames import (
+from manip.spatial.frames import (
     FrameGraph,
     goal_in_tool,
     solve_transform_equation,
     tool_in_station,
     wrist_for_goal,
 )
-from .quaternions import (
+from manip.spatial.quaternions import (
     cayley_to_matrix,
     euler_parameters_to_matrix,
     from_pin_quaternion,
@@ -80,7 +80,7 @@ from .quaternions import (
     matrix_to_euler_parameters,
     to_pin_quaternion,
 )
-from .transforms import (
+from manip.spatial.transforms import (
     apply_transform,
     compose,
     invert_transform,
@@ -94,7 +94,7 @@ from .transforms import (
     translation,
     unskew,
 )
-from .types import FloatArray
+from manip.spatial.types import FloatArray
 
 __all__ = [
     "ANGLE_AXIS_ZERO_TOL",

@@ -10,10 +10,16 @@ import numpy as np
 import pinocchio as pin
 from numpy.typing import ArrayLike
 
-from ..errors import InvalidInput
-from .checks import ANGLE_AXIS_ZERO_TOL, PI_SIGN_TOL, check_rotation, finite_scalar, vector3
-from .transforms import skew
-from .types import FloatArray
+from manip.errors import InvalidInput
+from manip.spatial.checks import (
+    ANGLE_AXIS_ZERO_TOL,
+    PI_SIGN_TOL,
+    check_rotation,
+    finite_scalar,
+    vector3,
+)
+from manip.spatial.transforms import skew
+from manip.spatial.types import FloatArray
 
 __all__ = [
     "angle_axis_to_matrix",

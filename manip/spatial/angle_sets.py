@@ -15,10 +15,16 @@ from typing import Literal
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..errors import InvalidInput
-from .checks import DEGENERACY_TOL, check_rotation, check_tol, finite_array, finite_scalar
-from .transforms import axis_rotation, rot_x, rot_y, rot_z
-from .types import FloatArray
+from manip.errors import InvalidInput
+from manip.spatial.checks import (
+    DEGENERACY_TOL,
+    check_rotation,
+    check_tol,
+    finite_array,
+    finite_scalar,
+)
+from manip.spatial.transforms import axis_rotation, rot_x, rot_y, rot_z
+from manip.spatial.types import FloatArray
 
 __all__ = [
     "ANGLE_SET_CONVENTIONS",

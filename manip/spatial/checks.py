@@ -12,8 +12,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..errors import InvalidInput, NotARotation
-from .types import FloatArray
+from manip.errors import InvalidInput, NotARotation
+from manip.spatial.types import FloatArray
 
 __all__ = [
     "ANGLE_AXIS_ZERO_TOL",

@@ -14,10 +14,10 @@ from difflib import get_close_matches
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..errors import FrameGraphError, InvalidInput, TransformEquationError
-from .checks import check_transform
-from .transforms import compose, invert_transform
-from .types import FloatArray
+from manip.errors import FrameGraphError, InvalidInput, TransformEquationError
+from manip.spatial.checks import check_transform
+from manip.spatial.transforms import compose, invert_transform
+from manip.spatial.types import FloatArray
 
 __all__ = [
     "FrameGraph",

@@ -10,11 +10,17 @@ import numpy as np
 import pinocchio as pin
 from numpy.typing import ArrayLike
 
-from ..errors import InvalidInput
-from .angle_axis import canonical_sign
-from .checks import CAYLEY_TOL, EULER_PARAMETER_TOL, PI_SIGN_TOL, check_rotation, finite_array
-from .transforms import skew
-from .types import FloatArray
+from manip.errors import InvalidInput
+from manip.spatial.angle_axis import canonical_sign
+from manip.spatial.checks import (
+    CAYLEY_TOL,
+    EULER_PARAMETER_TOL,
+    PI_SIGN_TOL,
+    check_rotation,
+    finite_array,
+)
+from manip.spatial.transforms import skew
+from manip.spatial.types import FloatArray
 
 __all__ = [
     "cayley_to_matrix",

@@ -10,8 +10,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..errors import InvalidInput
-from .checks import (
+from manip.errors import InvalidInput
+from manip.spatial.checks import (
     as_float_array,
     check_rotation,
     check_tol,
@@ -20,7 +20,7 @@ from .checks import (
     finite_scalar,
     vector3,
 )
-from .types import FloatArray
+from manip.spatial.types import FloatArray
 
 __all__ = [
     "apply_transform",

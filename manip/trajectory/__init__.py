@@ -21,7 +21,7 @@ times, time-scaled, concatenated and checked against :class:`Limits`.
   PNG.
 """
 
-from .base import (
+from manip.trajectory.base import (
     DERIVATIVES,
     LimitCheck,
     Limits,
@@ -30,8 +30,8 @@ from .base import (
     Trajectory,
     TrajectorySample,
 )
-from .blends import lspb, lspb_via
-from .cartesian import (
+from manip.trajectory.blends import lspb, lspb_via
+from manip.trajectory.cartesian import (
     PROBLEM_KINDS,
     CartesianPathError,
     CartesianProblem,
@@ -41,20 +41,23 @@ from .cartesian import (
     line_trajectory,
     path_timing,
 )
-from .generators import GENERATOR_METHODS, joint_trajectory
-from .optimize import OBJECTIVES, SplineOptimization, optimize_spline
-from .output import (
+from manip.trajectory.generators import GENERATOR_METHODS, joint_trajectory
+from manip.trajectory.optimize import OBJECTIVES, SplineOptimization, optimize_spline
+from manip.trajectory.paths import ArcPath, CartesianPath, LinePath, ViaPosePath
+from manip.trajectory.polynomial import cubic, cubic_via, min_jerk, quintic, quintic_via
+from manip.trajectory.record import (
     OUTPUT_FORMATS,
     TrajectoryRecord,
     record_from_dict,
-    trajectory_figure,
     trajectory_record,
-    write_trajectory,
 )
-from .paths import ArcPath, CartesianPath, LinePath, ViaPosePath
-from .polynomial import cubic, cubic_via, min_jerk, quintic, quintic_via
-from .splines import bspline, cubic_spline, min_jerk_via
-from .timing import TimeOptimalResult, TimingInfeasible, time_optimal, time_optimal_through
+from manip.trajectory.splines import bspline, cubic_spline, min_jerk_via
+from manip.trajectory.timing import (
+    TimeOptimalResult,
+    TimingInfeasible,
+    time_optimal,
+    time_optimal_through,
+)
 
 __all__ = [
     "DERIVATIVES",
@@ -98,7 +101,5 @@ __all__ = [
     "record_from_dict",
     "time_optimal",
     "time_optimal_through",
-    "trajectory_figure",
     "trajectory_record",
-    "write_trajectory",
 ]

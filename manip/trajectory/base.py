@@ -1,7 +1,8 @@
 """The one trajectory type: joint values as a function of time, sampled at any times.
 
 A :class:`Trajectory` maps time ``t ∈ [0, duration]`` [s] to joint values ``q(t)`` (one value per
-degree of freedom, [rad] or [m]; :meth:`manip.robot.Robot.q_from_joint_values` turns them into a
+degree of freedom, [rad] or [m]; :meth:`manip.model.robot.Robot.q_from_joint_values` turns them
+into a
 Pinocchio configuration) and their derivatives: velocity ``q̇``, acceleration ``q̈`` and jerk
 ``q⃛``. Every joint starts at ``t = 0`` and ends at ``t = duration`` (synchronised). Outside
 ``[0, duration]`` the arm holds: ``q`` stays at its end value and the derivatives are zero.
@@ -33,14 +34,14 @@ import numpy as np
 from numpy.typing import ArrayLike
 from scipy.interpolate import PPoly
 
-from ..errors import InvalidInput
-from ..safety import quote, require_count, require_memory
-from ..safety.budget import format_count
-from ..spatial import FloatArray
-from ..validate import fits, integer, real_array
+from manip.errors import InvalidInput
+from manip.safety import quote, require_count, require_memory
+from manip.safety.budget import format_count
+from manip.spatial import FloatArray
+from manip.validate import fits, integer, real_array
 
 if TYPE_CHECKING:  # pragma: no cover
-    from ..robot import Robot
+    from manip.model.robot import Robot
 
 __all__ = [
     "DERIVATIVES",
@@ -346,7 +347,7 @@ class Trajectory(ABC):
             "jerk": (np.abs(s.jerk), limits.jerk),
         }
         if np.any(np.isfinite(limits.effort)) and robot is not None:
-            from .. import dynamics
+            from manip import dynamics
 
             tau = dynamics.inverse_dynamics(robot, s.q, s.qd, s.qdd, payload=payload)
             checks["effort"] = (np.abs(tau), limits.effort)

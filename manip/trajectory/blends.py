@@ -23,18 +23,18 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..errors import InvalidInput
-from ..safety import quote
-from ..spatial import FloatArray
-from ..validate import real_array
-from .base import PiecewisePolynomial, positive_duration
-from .polynomial import (
+from manip.errors import InvalidInput
+from manip.safety import quote
+from manip.spatial import FloatArray
+from manip.trajectory.base import PiecewisePolynomial, positive_duration
+from manip.trajectory.polynomial import (
     DURATION_SLACK,
     check_long,
     joint_vector,
     limit_vector,
     waypoint_array,
 )
+from manip.validate import real_array
 
 __all__ = [
     "lspb",

@@ -56,13 +56,12 @@ import numpy as np
 import pinocchio as pin
 from numpy.typing import ArrayLike
 
-from ..errors import InvalidInput, ManipError
-from ..robot import Robot
-from ..safety import quote, require_count, require_memory
-from ..safety.budget import format_count
-from ..spatial import FloatArray
-from ..validate import choice, integer, real_array
-from .base import (
+from manip.errors import CartesianPathError, InvalidInput
+from manip.model.robot import Robot
+from manip.safety import quote, require_count, require_memory
+from manip.safety.budget import format_count
+from manip.spatial import FloatArray
+from manip.trajectory.base import (
     LIMIT_SLACK,
     LimitCheck,
     Limits,
@@ -73,7 +72,8 @@ from .base import (
     positive,
     positive_duration,
 )
-from .paths import CartesianPath, LinePath, rotation_angles
+from manip.trajectory.paths import CartesianPath, LinePath, rotation_angles
+from manip.validate import choice, integer, real_array
 
 __all__ = [
     "PROBLEM_KINDS",
@@ -112,20 +112,6 @@ START_TOLERANCE = 1e-6
 #: Bytes per knot (its pose, IK result, derivatives and measures; measured ≈ 4.8 KB at 618
 #: knots of the PUMA 560, fixed costs included) besides 80 per configuration coordinate.
 KNOT_BYTES = 4096
-
-
-class CartesianPathError(ManipError):
-    """A Cartesian path cannot be followed (``strict=True``); carries the problem and result.
-
-    Attributes:
-        problem: The first :class:`CartesianProblem`.
-        result: The whole :class:`CartesianTrajectory` (with every problem).
-    """
-
-    def __init__(self, problem: CartesianProblem, result: CartesianTrajectory) -> None:
-        super().__init__(problem.message)
-        self.problem = problem
-        self.result = result
 
 
 @dataclass(frozen=True)
@@ -525,7 +511,7 @@ class _Context:
         ik_tolerance: float,
         seed: int,
     ) -> None:
-        from ..singularity import is_planar
+        from manip.singularity import is_planar
 
         self.robot = robot
         self.path = path
@@ -554,7 +540,7 @@ class _Context:
         return bool(ok and self.robot.limit_violation(res.q) == "")
 
     def solve(self, T: FloatArray, q0: FloatArray, **options: Any) -> Any:
-        from .. import ik
+        from manip import ik
 
         res = ik.solve(self.robot, T, frame=self.frame, q0=q0, **{**self.ik_options, **options})
         self.ik_time += res.time
@@ -602,7 +588,7 @@ class _Context:
 
     def errors(self, s: FloatArray, Q: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
         """(distance from the path, position error, orientation error) of FK(Q) vs pose(s)."""
-        from ..kinematics import fk_batch
+        from manip.kinematics import fk_batch
 
         T = fk_batch(self.robot, Q, self.frame)
         target = self.path.pose(s)
@@ -649,8 +635,8 @@ def _check_knots(robot: Robot, knots: float, why: str) -> None:
 # ---------------------------------------------------------------------- failures
 def _classify(ctx: _Context, k: int, knot: _Knot, q_ref: FloatArray) -> dict[str, Any]:
     """Why a knot failed: another solution exists (branch), only outside limits, or none."""
-    from ..ik.kernel import dls_batch
-    from ..ik.numeric import random_starts
+    from manip.ik.kernel import dls_batch
+    from manip.ik.numeric import random_starts
 
     robot = ctx.robot
     loose = {"tol_position": 0.1 * ctx.tolerance, "tol_orientation": 0.1 * ctx.tolerance}
@@ -676,7 +662,7 @@ def _classify(ctx: _Context, k: int, knot: _Knot, q_ref: FloatArray) -> dict[str
         groups=np.zeros(seeds.shape[0], dtype=np.int64),
     )
     if np.any(out.converged):
-        from ..ik.result import wrap_into_limits
+        from manip.ik.result import wrap_into_limits
 
         free = [wrap_into_limits(robot, out.q[i]) for i in np.flatnonzero(out.converged)]
         best = min(free, key=lambda q: float(np.linalg.norm(q - q_ref)))
@@ -712,7 +698,7 @@ def _failure_problems(
     start_only: bool = False,
 ) -> list[CartesianProblem]:
     """One problem per run of consecutive failed knots of the same kind."""
-    from .. import ik
+    from manip import ik
 
     robot, path = ctx.robot, ctx.path
     unit = path.unit
@@ -875,7 +861,7 @@ def cartesian_trajectory(
         InvalidInput: bad arguments, continuous joints, or ``q0`` off the path's start.
         CartesianPathError: ``strict=True`` and a problem was found.
     """
-    from ..singularity import default_task
+    from manip.singularity import default_task
 
     begin = time.perf_counter()
     if not isinstance(robot, Robot):
@@ -1064,7 +1050,7 @@ def _solve_knots(
     must lie within :data:`RESCUE_STEP` of the good one (near a singularity or a joint limit the
     warm-started solver can stall on the way to a solution of the same branch); when that
     succeeds the rest of the path is solved again from it."""
-    from .. import ik
+    from manip import ik
 
     def path_ik(first: int, q: FloatArray) -> list[_Knot]:
         results = ik.solve_path(
@@ -1100,7 +1086,7 @@ def _finish(result: CartesianTrajectory, strict: bool) -> CartesianTrajectory:
 
 
 def _pose_error(ctx: _Context, q: FloatArray, T: FloatArray) -> tuple[float, float]:
-    from ..ik.result import pose_errors
+    from manip.ik.result import pose_errors
 
     return pose_errors(ctx.robot, q, T, ctx.fid)
 
@@ -1315,7 +1301,7 @@ def line_trajectory(
     Returns:
         The :class:`CartesianTrajectory` of a :class:`~manip.trajectory.paths.LinePath`.
     """
-    from ..kinematics import fk
+    from manip.kinematics import fk
 
     try:
         start_array = real_array(start, "start", finite=False)

@@ -34,13 +34,13 @@ from typing import Any
 
 from numpy.typing import ArrayLike
 
-from ..errors import InvalidInput
-from ..safety import quote
-from ..validate import real_array
-from .base import PiecewisePolynomial, positive_duration
-from .blends import lspb, lspb_via
-from .polynomial import cubic_via, quintic_via, waypoint_array
-from .splines import bspline, cubic_spline, min_jerk_via, timed
+from manip.errors import InvalidInput
+from manip.safety import quote
+from manip.trajectory.base import PiecewisePolynomial, positive_duration
+from manip.trajectory.blends import lspb, lspb_via
+from manip.trajectory.polynomial import cubic_via, quintic_via, waypoint_array
+from manip.trajectory.splines import bspline, cubic_spline, min_jerk_via, timed
+from manip.validate import real_array
 
 __all__ = ["GENERATOR_METHODS", "joint_trajectory"]
 

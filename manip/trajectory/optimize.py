@@ -79,14 +79,14 @@ import numpy as np
 from numpy.typing import ArrayLike
 from scipy.interpolate import BSpline
 
-from ..errors import InvalidInput
-from ..safety import quote, require_count, require_memory
-from ..spatial import FloatArray
-from ..validate import choice, integer, number, real_array
-from .base import LimitCheck, Limits, PiecewisePolynomial, positive_duration
+from manip.errors import InvalidInput
+from manip.safety import quote, require_count, require_memory
+from manip.spatial import FloatArray
+from manip.trajectory.base import LimitCheck, Limits, PiecewisePolynomial, positive_duration
+from manip.validate import choice, integer, number, real_array
 
 if TYPE_CHECKING:  # pragma: no cover
-    from ..robot import Robot
+    from manip.model.robot import Robot
 
 __all__ = [
     "OBJECTIVES",
@@ -427,7 +427,7 @@ def clear_cache() -> None:
 
 def _torque_map(robot: Robot, model: Any, points: int) -> ca.Function:
     """``(q, v, a)`` (dof × points, joint values) → τ (dof × points) through the mirror."""
-    from ..symbolic import mirror
+    from manip.symbolic import mirror
 
     sym = mirror(model)
     rnea = sym.rnea_function()
@@ -779,7 +779,7 @@ def optimize_spline(
     dynamics_model = None
     dyn_key: tuple = ()
     if robot is not None and (torque or objective == "effort"):
-        from .. import dynamics
+        from manip import dynamics
 
         loaded = dynamics.with_payload(robot, payload) if payload is not None else robot
         dynamics_model = (robot, loaded.model)
@@ -910,7 +910,7 @@ def optimize_spline(
 def _robot_and_dof(robot_or_dof: Any, robot: Robot | None) -> tuple[Robot | None, int]:
     """The robot (or ``None``) and the joint count of :func:`optimize_spline`'s first
     arguments."""
-    from ..robot import Robot as _Robot
+    from manip.model.robot import Robot as _Robot
 
     if isinstance(robot_or_dof, _Robot):
         if robot is not None and robot is not robot_or_dof:
@@ -937,7 +937,7 @@ def _waypoints(waypoints: ArrayLike, limits: Limits, dof: int) -> FloatArray:
     outside = (W < limits.lower - 1e-12) | (W > limits.upper + 1e-12)
     if np.any(outside):
         k, j = (int(v[0]) for v in np.nonzero(outside))
-        from ..errors import JointLimitError
+        from manip.errors import JointLimitError
 
         raise JointLimitError(
             f"waypoint {k + 1} has joint {j + 1} at {W[k, j]:.6g}, outside its limits "

@@ -40,10 +40,10 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..errors import InvalidInput
-from ..safety import quote
-from ..spatial import FloatArray, check_transform
-from ..validate import choice, number, real_array
+from manip.errors import InvalidInput
+from manip.safety import quote
+from manip.spatial import FloatArray, check_transform
+from manip.validate import choice, number, real_array
 
 __all__ = [
     "CartesianPath",

@@ -32,12 +32,12 @@ from numpy.typing import ArrayLike
 from scipy.interpolate import PPoly
 from scipy.linalg import solve_banded
 
-from ..errors import InvalidInput
-from ..safety import quote
-from ..safety.budget import require_count
-from ..spatial import FloatArray
-from ..validate import real_array
-from .base import MAX_DURATION, PiecewisePolynomial, positive_duration
+from manip.errors import InvalidInput
+from manip.safety import quote
+from manip.safety.budget import require_count
+from manip.spatial import FloatArray
+from manip.trajectory.base import MAX_DURATION, PiecewisePolynomial, positive_duration
+from manip.validate import real_array
 
 __all__ = [
     "cubic",

@@ -33,12 +33,12 @@ import numpy as np
 from numpy.typing import ArrayLike
 from scipy.interpolate import CubicSpline, make_interp_spline
 
-from ..errors import InvalidInput
-from ..safety import quote
-from ..spatial import FloatArray
-from .base import PiecewisePolynomial, positive_duration
-from .blends import lspb_min_time
-from .polynomial import (
+from manip.errors import InvalidInput
+from manip.safety import quote
+from manip.spatial import FloatArray
+from manip.trajectory.base import PiecewisePolynomial, positive_duration
+from manip.trajectory.blends import lspb_min_time
+from manip.trajectory.polynomial import (
     check_duration,
     check_long,
     fit_to_limits,

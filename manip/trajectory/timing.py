@@ -74,15 +74,15 @@ import numpy as np
 from numpy.typing import ArrayLike
 from scipy.interpolate import CubicSpline
 
-from ..errors import InvalidInput, ManipError
-from ..safety import first_line, quote, require_count, require_memory
-from ..safety.budget import format_count
-from ..spatial import FloatArray
-from ..validate import choice, flag, integer, number, real_array
-from .base import Limits, PiecewisePolynomial, TimeParameterized, Trajectory
+from manip.errors import InvalidInput, ManipError, TimingInfeasible
+from manip.safety import first_line, quote, require_count, require_memory
+from manip.safety.budget import format_count
+from manip.spatial import FloatArray
+from manip.trajectory.base import Limits, PiecewisePolynomial, TimeParameterized, Trajectory
+from manip.validate import choice, flag, integer, number, real_array
 
 if TYPE_CHECKING:  # pragma: no cover
-    from ..robot import Robot
+    from manip.model.robot import Robot
 
 __all__ = [
     "BACKENDS",
@@ -107,20 +107,6 @@ BACKENDS = ("auto", "compiled", "numpy")
 
 #: Relative tolerance of the closed-form stage bounds (rounding, not modelling).
 _TOL = 1e-12
-
-
-class TimingInfeasible(ManipError):
-    """No timing of the path meets the limits (e.g. gravity alone exceeds a torque limit).
-
-    Attributes:
-        s: Path parameter where the problem was found (or ``nan``).
-        reason: One sentence.
-    """
-
-    def __init__(self, reason: str, s: float = math.nan) -> None:
-        super().__init__(reason)
-        self.reason = reason
-        self.s = s
 
 
 @dataclass(frozen=True)
@@ -280,7 +266,7 @@ def _compiled_rnea(robot: Robot, n: int) -> Any:
     """The mirror's RNEA compiled to C and mapped over ``n`` columns (numpy in, numpy out), or
     ``None`` without a C compiler. Cached in ``robot.cache`` (the library per robot, the maps
     for the last few sizes)."""
-    from .. import symbolic
+    from manip import symbolic
 
     key = ("manip.trajectory.timing.rnea", id(robot.model))
     entry = robot.cache.get(key)
@@ -312,7 +298,7 @@ def _dynamics_model(robot: Robot, payload: Any) -> Any:
         return robot.model
     import pinocchio as pin
 
-    from .. import dynamics
+    from manip import dynamics
 
     if isinstance(payload, dynamics.Payload):
         return dynamics.with_payload(robot, payload).model
@@ -656,7 +642,7 @@ _KERNEL_LOCK = threading.Lock()
 
 def kernel_cache_dir() -> Path:
     """Where the compiled TOPP passes are kept: ``$MANIP_CACHE_DIR/timing``."""
-    from .. import batch_fk as bf
+    from manip.kinematics import batch as bf
 
     return bf.cache_dir().parent / "timing"
 
@@ -667,7 +653,7 @@ def _compiled_kernel(required: bool) -> Any:
     Raises:
         CompilerNotFound / CompilationFailed: only with ``required``.
     """
-    from .. import batch_fk as bf
+    from manip.kinematics import batch as bf
 
     with _KERNEL_LOCK:
         if "fn" in _KERNEL:

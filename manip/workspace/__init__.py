@@ -11,7 +11,8 @@ How it works (each step in its module):
 
 * :mod:`~manip.workspace.sampling`: configurations inside the joint limits (numpy's uniform
   generator, or scipy's scrambled Sobol/Halton sequences), seeded, drawn chunk by chunk.
-* The batch kinematics (:func:`manip.jacobians.poses_and_jacobians`, compiled C when a compiler
+* The batch kinematics (:func:`manip.kinematics.jacobians.poses_and_jacobians`, compiled C when a
+compiler
   is there) gives the frame's pose and Jacobian per configuration, with no Python loop per
   sample; optional filters drop self-colliding configurations (Pinocchio's batch collision
   call on the robot's coal geometry) and those below a manipulability.
@@ -31,14 +32,14 @@ an ``area`` in place of the volume.
 
 from __future__ import annotations
 
-from .compute import (
+from manip.workspace.compute import (
     FINE_CELLS_LIMIT,
     HISTOGRAM_BINS,
     WorkspaceOptions,
     chunk_bytes,
     compute_workspace,
 )
-from .grid import (
+from manip.workspace.grid import (
     Grid,
     face_boundary,
     grid_cells,
@@ -47,15 +48,15 @@ from .grid import (
     memory_estimate,
     reach_bound,
 )
-from .orientation import (
+from manip.workspace.orientation import (
     ORIENTATION_MODES,
     OrientationBins,
     SphereBins,
     orientation_bins,
     sphere_bins,
 )
-from .result import QUANTITIES, Convergence, ConvergenceRow, WorkspaceResult
-from .sampling import (
+from manip.workspace.result import QUANTITIES, Convergence, ConvergenceRow, WorkspaceResult
+from manip.workspace.sampling import (
     DEFAULT_CHUNK,
     SAMPLERS,
     JointSpace,

@@ -11,14 +11,14 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import InvalidInput
-from ..jacobians import TASK_ROWS
-from ..robot import Robot
-from ..safety import current_limits, quote, require_count, require_memory
-from ..safety.budget import format_count
-from ..spatial import FloatArray
-from ..validate import choice, flag, number
-from .grid import (
+from manip.errors import InvalidInput
+from manip.kinematics.jacobians import TASK_ROWS
+from manip.model.robot import Robot
+from manip.safety import current_limits, quote, require_count, require_memory
+from manip.safety.budget import format_count
+from manip.spatial import FloatArray
+from manip.validate import choice, flag, number
+from manip.workspace.grid import (
     Grid,
     cell_index,
     check_resolution,
@@ -31,9 +31,9 @@ from .grid import (
     pool,
     reach_bound,
 )
-from .orientation import ORIENTATION_MODES, OrientationBins, orientation_bins
-from .result import Convergence, ConvergenceRow, WorkspaceResult
-from .sampling import (
+from manip.workspace.orientation import ORIENTATION_MODES, OrientationBins, orientation_bins
+from manip.workspace.result import Convergence, ConvergenceRow, WorkspaceResult
+from manip.workspace.sampling import (
     DEFAULT_CHUNK,
     check_count,
     check_sampler,
@@ -321,7 +321,7 @@ def _versions() -> dict[str, str]:
     import pinocchio
     import scipy
 
-    from .. import __version__
+    from manip import __version__
 
     return {
         "manip": __version__,
@@ -374,7 +374,8 @@ def compute_workspace(
 
     Configurations are drawn in chunks (:mod:`manip.workspace.sampling`), optionally filtered
     (self-collision, then minimum manipulability), and pushed through the batch kinematics
-    (:func:`manip.jacobians.poses_and_jacobians`, or :func:`manip.kinematics.fk_batch` without
+    (:func:`manip.kinematics.jacobians.poses_and_jacobians`, or :func:`manip.kinematics.fk_batch`
+    without
     manipulability). Each chunk is binned into dense grids sized beforehand from a reach bound
     (:mod:`manip.workspace.grid`) and then dropped, so memory does not grow with ``samples``:
     the grids (≈ 110 MB for the Panda at 2 cm) plus one chunk's arrays (measured: 10 M Panda
@@ -410,7 +411,7 @@ def compute_workspace(
       ``dexterous_volume`` counts them like ``volume`` does. Finite sampling leaves bins
       empty, so the index converges from below.
     * **manipulability**: ``√det(J Jᵀ)`` of the task Jacobian (rows of
-      :data:`~manip.jacobians.TASK_ROWS`), per cell mean and maximum and a histogram.
+      :data:`~manip.kinematics.jacobians.TASK_ROWS`), per cell mean and maximum and a histogram.
     * **joint-limit margin** of a cell: the largest, over its samples, of the minimum over the
       limited joints of ``min(q − lower, upper − q) / (½ range)``: 1 when some sample there
       has every joint at mid-range, 0 when every sample has a joint at a limit.
@@ -434,10 +435,10 @@ def compute_workspace(
             message gives the estimate and the limit).
         FrameNotFound: unknown frame.
     """
-    from ..jacobians import poses_and_jacobians
-    from ..kinematics import fk_batch
-    from ..robot import load
-    from ..singularity import default_task, is_planar
+    from manip.kinematics import fk_batch
+    from manip.kinematics.jacobians import poses_and_jacobians
+    from manip.model.robot import load
+    from manip.singularity import default_task, is_planar
 
     start = time.perf_counter()
     timing = {"sampling": 0.0, "collision": 0.0, "kinematics": 0.0, "accumulate": 0.0}

@@ -17,10 +17,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import InvalidInput
-from ..robot import Robot
-from ..safety import quote
-from ..spatial import FloatArray
+from manip.errors import InvalidInput
+from manip.model.robot import Robot
+from manip.safety import quote
+from manip.spatial import FloatArray
 
 
 def reach_bound(robot: Robot, frame_id: int) -> tuple[FloatArray, float]:

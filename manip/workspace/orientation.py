@@ -29,9 +29,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..safety import require_memory
-from ..spatial import FloatArray
-from ..validate import choice, integer
+from manip.safety import require_memory
+from manip.spatial import FloatArray
+from manip.validate import choice, integer
 
 #: Valid ``orientation_mode`` values (``"planar"`` is chosen for planar arms).
 ORIENTATION_MODES = ("approach", "so3")

@@ -10,10 +10,10 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import InvalidInput
-from ..spatial import FloatArray
-from ..validate import choice, number, require_json
-from .grid import Grid
+from manip.errors import InvalidInput
+from manip.spatial import FloatArray
+from manip.validate import choice, number, require_json
+from manip.workspace.grid import Grid
 
 #: Per-voxel quantities :meth:`WorkspaceResult.cross_section` can return.
 QUANTITIES = (

@@ -22,11 +22,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import InvalidInput
-from ..robot import Robot
-from ..safety import quote, require_count, require_memory
-from ..spatial import FloatArray
-from ..validate import choice, integer
+from manip.errors import InvalidInput
+from manip.model.robot import Robot
+from manip.safety import quote, require_count, require_memory
+from manip.spatial import FloatArray
+from manip.validate import choice, integer
 
 #: Valid ``sampler`` values.
 SAMPLERS = ("uniform", "sobol", "halton")

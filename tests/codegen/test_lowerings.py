@@ -10,7 +10,7 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-import manip.batch_fk as bf
+import manip.kinematics.batch as bf
 import manip.symbolic as sym
 from manip.codegen import toolchain
 from manip.codegen.batch_kernel import compile_batch_kernel

@@ -7,7 +7,7 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-import manip.batch_fk as bf
+import manip.kinematics.batch as bf
 from manip.codegen import casadi_lower
 from manip.codegen.c_emit import batch_source
 from manip.codegen.graph import SNAP, ExprPose, Graph, live_nodes, snap

@@ -1,0 +1,718 @@
+"""Denavit–Hartenberg tables (REFERENCE chapter 3).
+
+Two conventions are supported:
+
+* ``"modified"`` (Craig's): row *i* holds ``α_{i−1}, a_{i−1}, d_i, θ_i`` and the link transform is
+  ``^{i−1}_i T = R_X(α_{i−1}) D_X(a_{i−1}) R_Z(θ_i) D_Z(d_i)`` (3.6).
+* ``"standard"`` (Denavit–Hartenberg's, Paul's): row *i* holds ``θ_i, d_i, a_i, α_i`` and the link
+  transform is ``^{i−1}_i T = R_Z(θ_i) D_Z(d_i) D_X(a_i) R_X(α_i)``.
+
+For a revolute joint ``theta`` is the constant offset added to the joint variable, for a prismatic
+joint ``d`` is: the joint variable ``q_i`` is what a URDF joint and Pinocchio see. Limits, velocity
+and effort limits refer to ``q_i`` ([rad] or [m], [rad/s] or [m/s], [N·m] or [N]).
+
+A table carries an optional base transform ``^B_0 T`` (from the robot's base frame {B} to D-H
+frame {0}) and a tool transform ``^N_T T`` (from the last D-H frame {N} to the tool frame {T}), so
+the tool pose is ``^B_T T = ^B_0 T  Π ^{i−1}_i T  ^N_T T``. The plain matrix product here is the
+*reference* forward kinematics: the :class:`manip.Robot` model is built from the URDF, and tests
+check the two against each other.
+"""
+
+from __future__ import annotations
+
+import math
+import unicodedata
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Any, Literal
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from manip.errors import InvalidDHTable
+from manip.safety import describe_path, load_yaml, quote, read_text
+from manip.safety.budget import require_count
+from manip.spatial import (
+    FloatArray,
+    matrix_to_rpy,
+    rot_x,
+    rot_z,
+    rpy_to_matrix,
+    transform,
+    translation,
+)
+
+Convention = Literal["modified", "standard"]
+JointType = Literal["revolute", "prismatic"]
+
+CONVENTIONS: tuple[str, ...] = ("modified", "standard")
+JOINT_TYPES: tuple[str, ...] = ("revolute", "prismatic")
+LENGTH_UNITS: dict[str, float] = {"m": 1.0, "cm": 0.01, "mm": 0.001}
+ANGLE_UNITS: dict[str, float] = {"rad": 1.0, "deg": math.pi / 180.0}
+
+
+def _rot_x4(alpha: float) -> FloatArray:
+    """``R_X(α)`` as a 4×4 screw."""
+    return transform(rot_x(alpha))
+
+
+def _rot_z4(theta: float) -> FloatArray:
+    """``R_Z(θ)`` as a 4×4 screw."""
+    return transform(rot_z(theta))
+
+
+def _trans(x: float = 0.0, y: float = 0.0, z: float = 0.0) -> FloatArray:
+    """``D(x, y, z)``, a pure translation."""
+    return translation([x, y, z])
+
+
+def modified_link_transform(alpha: float, a: float, d: float, theta: float) -> FloatArray:
+    """Craig's link transform ``R_X(α_{i−1}) D_X(a_{i−1}) R_Z(θ_i) D_Z(d_i)`` in closed form (3.6).
+
+    Args:
+        alpha: α_{i−1} [rad].
+        a: a_{i−1} [m].
+        d: d_i [m].
+        theta: θ_i [rad].
+
+    Returns:
+        ``^{i−1}_i T`` (4×4).
+    """
+    ct, st = math.cos(theta), math.sin(theta)
+    ca, sa = math.cos(alpha), math.sin(alpha)
+    return np.array(
+        [
+            [ct, -st, 0.0, a],
+            [st * ca, ct * ca, -sa, -sa * d],
+            [st * sa, ct * sa, ca, ca * d],
+            [0.0, 0.0, 0.0, 1.0],
+        ]
+    )
+
+
+def standard_link_transform(theta: float, d: float, a: float, alpha: float) -> FloatArray:
+    """Standard D-H link transform ``R_Z(θ_i) D_Z(d_i) D_X(a_i) R_X(α_i)`` in closed form.
+
+    Args:
+        theta: θ_i [rad].
+        d: d_i [m].
+        a: a_i [m].
+        alpha: α_i [rad].
+
+    Returns:
+        ``^{i−1}_i T`` (4×4).
+    """
+    ct, st = math.cos(theta), math.sin(theta)
+    ca, sa = math.cos(alpha), math.sin(alpha)
+    return np.array(
+        [
+            [ct, -st * ca, st * sa, a * ct],
+            [st, ct * ca, -ct * sa, a * st],
+            [0.0, sa, ca, d],
+            [0.0, 0.0, 0.0, 1.0],
+        ]
+    )
+
+
+@dataclass(frozen=True)
+class DHLink:
+    """One row of a D-H table.
+
+    The meaning of ``alpha`` and ``a`` depends on the table's convention: in the modified
+    convention they are ``α_{i−1}`` and ``a_{i−1}`` (the link *before* joint i), in the standard
+    convention ``α_i`` and ``a_i`` (the link *after* joint i).
+
+    Attributes:
+        joint: ``"revolute"`` or ``"prismatic"``.
+        alpha: Link twist [rad].
+        a: Link length [m].
+        d: Link offset [m]; for a prismatic joint the constant added to the joint variable.
+        theta: Joint angle [rad]; for a revolute joint the constant added to the joint variable.
+        lower: Lower limit of the joint variable [rad] or [m].
+        upper: Upper limit of the joint variable [rad] or [m].
+        velocity: Velocity limit [rad/s] or [m/s], or ``None``.
+        effort: Effort limit [N·m] or [N], or ``None``.
+        name: Joint name; ``None`` lets the table name it ``joint{i}``.
+    """
+
+    joint: str = "revolute"
+    alpha: float = 0.0
+    a: float = 0.0
+    d: float = 0.0
+    theta: float = 0.0
+    lower: float | None = None
+    upper: float | None = None
+    velocity: float | None = None
+    effort: float | None = None
+    name: str | None = None
+
+    def __post_init__(self) -> None:
+        if self.joint not in JOINT_TYPES:
+            raise InvalidDHTable(
+                f"unknown joint type {quote(self.joint)} (valid: {', '.join(JOINT_TYPES)})"
+            )
+        for key in ("alpha", "a", "d", "theta", "lower", "upper", "velocity", "effort"):
+            value = getattr(self, key)
+            if value is None:
+                continue
+            if isinstance(value, bool) or not isinstance(value, (int, float, np.floating)):
+                raise InvalidDHTable(f"{key}: expected a number, got {quote(value)}")
+            if not math.isfinite(value):
+                raise InvalidDHTable(f"{key}: must be finite, got {quote(value)}")
+            is_length = key in ("a", "d") or (
+                key in ("lower", "upper", "velocity") and self.joint == "prismatic"
+            )
+            if is_length and abs(value) > MAX_LENGTH:
+                raise InvalidDHTable(
+                    f"{key}: {value:g} m is beyond ±{MAX_LENGTH:g} m (a length in other units? "
+                    "set units.length)"
+                )
+            object.__setattr__(self, key, float(value))
+        if self.joint == "revolute":
+            if self.lower is None:
+                object.__setattr__(self, "lower", -math.pi)
+            if self.upper is None:
+                object.__setattr__(self, "upper", math.pi)
+        elif self.lower is None or self.upper is None:
+            raise InvalidDHTable("a prismatic joint must have both limits 'lower' and 'upper'")
+        if self.lower > self.upper:
+            raise InvalidDHTable(f"lower limit {self.lower:g} is above upper limit {self.upper:g}")
+        for key in ("velocity", "effort"):
+            value = getattr(self, key)
+            if value is not None and value <= 0:
+                raise InvalidDHTable(f"{key} limit must be positive, got {value:g}")
+
+    @property
+    def is_revolute(self) -> bool:
+        """Whether the joint is revolute."""
+        return self.joint == "revolute"
+
+    def joint_values(self, q: float) -> tuple[float, float]:
+        """``(θ_i, d_i)`` at joint variable ``q`` (the offset plus the variable)."""
+        if self.is_revolute:
+            return self.theta + q, self.d
+        return self.theta, self.d + q
+
+
+#: Largest length a table may hold [m]: beyond it a unit was almost surely forgotten, and the
+#: generated geometry (volumes, inertias) would overflow.
+MAX_LENGTH = 1e4
+#: Characters of a table's description at most.
+MAX_DESCRIPTION = 20_000
+#: Characters of a robot's or joint's name at most.
+MAX_NAME = 200
+
+
+def _check_name(text: str, what: str) -> None:
+    """A name that stays one line in every message and one token in every file."""
+    if len(text) > MAX_NAME:
+        raise InvalidDHTable(f"{what}: {len(text):,} characters, more than {MAX_NAME} allowed")
+    if any(unicodedata.category(ch).startswith("C") for ch in text):
+        raise InvalidDHTable(f"{what} {quote(text)}: control characters are not allowed")
+
+
+def _pose(T: ArrayLike | None) -> FloatArray:
+    if T is None:
+        return np.eye(4)
+    T = np.asarray(T, dtype=float)
+    if T.shape != (4, 4) or not np.all(np.isfinite(T)):
+        raise InvalidDHTable("base/tool transform must be a finite 4×4 matrix")
+    if np.any(np.abs(T[:3, 3]) > MAX_LENGTH):
+        raise InvalidDHTable(f"base/tool transform: translation beyond ±{MAX_LENGTH:g} m")
+    if not np.allclose(T[3], (0.0, 0.0, 0.0, 1.0)) or not np.allclose(
+        T[:3, :3] @ T[:3, :3].T, np.eye(3), atol=1e-9
+    ):
+        raise InvalidDHTable(
+            "base/tool transform must be a rigid transform (rotation + translation)"
+        )
+    return T.copy()
+
+
+@dataclass(frozen=True)
+class DHTable:
+    """A serial arm described by D-H parameters.
+
+    Attributes:
+        links: The rows, joint 1 first.
+        convention: ``"modified"`` (Craig) or ``"standard"``.
+        name: The arm's name (used for the URDF robot and its links).
+        base: ``^B_0 T``, D-H frame {0} in the robot's base frame (4×4).
+        tool: ``^N_T T``, the tool frame in the last D-H frame (4×4).
+        description: Free text: where the numbers come from, units of the source.
+    """
+
+    links: tuple[DHLink, ...]
+    convention: str = "modified"
+    name: str = "arm"
+    base: FloatArray = field(default_factory=lambda: np.eye(4))
+    tool: FloatArray = field(default_factory=lambda: np.eye(4))
+    description: str = ""
+
+    def __post_init__(self) -> None:
+        if self.convention not in CONVENTIONS:
+            raise InvalidDHTable(
+                f"unknown convention {quote(self.convention)} (valid: {', '.join(CONVENTIONS)})"
+            )
+        links = tuple(self.links)
+        if not links:
+            raise InvalidDHTable("a D-H table needs at least one link")
+        require_count(len(links), "links in the D-H table", "joints")
+        for i, link in enumerate(links):
+            if not isinstance(link, DHLink):
+                raise InvalidDHTable(f"links[{i}] is not a DHLink")
+        names = self.joint_names_of(links)
+        if len(set(names)) != len(names):
+            duplicated = next(n for n in names if names.count(n) > 1)
+            raise InvalidDHTable(f"joint names must be unique, {quote(duplicated)} is repeated")
+        if not self.name or not isinstance(self.name, str):
+            raise InvalidDHTable("name must be a non-empty string")
+        for what, text in (("name", self.name), *(("joint name", n) for n in names)):
+            _check_name(text, what)
+        if not isinstance(self.description, str):
+            raise InvalidDHTable("description must be a string")
+        if len(self.description) > MAX_DESCRIPTION:
+            raise InvalidDHTable(
+                f"description: {len(self.description):,} characters, more than the "
+                f"{MAX_DESCRIPTION:,} allowed"
+            )
+        object.__setattr__(self, "links", links)
+        object.__setattr__(self, "base", _pose(self.base))
+        object.__setattr__(self, "tool", _pose(self.tool))
+
+    @staticmethod
+    def joint_names_of(links: Sequence[DHLink]) -> list[str]:
+        return [link.name or f"joint{i + 1}" for i, link in enumerate(links)]
+
+    # ------------------------------------------------------------------ basic properties
+    @property
+    def dof(self) -> int:
+        """Number of joints."""
+        return len(self.links)
+
+    @property
+    def joint_names(self) -> list[str]:
+        """Joint names, ``joint{i}`` where a row has none."""
+        return self.joint_names_of(self.links)
+
+    @property
+    def lower(self) -> FloatArray:
+        """Lower joint limits [rad] or [m]."""
+        return np.array([link.lower for link in self.links])
+
+    @property
+    def upper(self) -> FloatArray:
+        """Upper joint limits [rad] or [m]."""
+        return np.array([link.upper for link in self.links])
+
+    # ------------------------------------------------------------------ kinematics
+    def link_transform(self, i: int, q_i: float) -> FloatArray:
+        """``^{i−1}_i T`` of row ``i`` (0-based) at joint variable ``q_i``."""
+        link = self.links[i]
+        theta, d = link.joint_values(q_i)
+        if self.convention == "modified":
+            return modified_link_transform(link.alpha, link.a, d, theta)
+        return standard_link_transform(theta, d, link.a, link.alpha)
+
+    def _check_q(self, q: ArrayLike) -> FloatArray:
+        q = np.asarray(q, dtype=float).reshape(-1)
+        if q.shape != (self.dof,):
+            raise InvalidDHTable(f"expected {self.dof} joint values, got {q.size}")
+        if not np.all(np.isfinite(q)):
+            raise InvalidDHTable("joint values must be finite")
+        return q
+
+    def frames(self, q: ArrayLike) -> list[FloatArray]:
+        """Reference poses of D-H frames {0} … {N} in the base frame {B} (plain matrix product).
+
+        Args:
+            q: Joint variables [rad] / [m], length ``dof``.
+
+        Returns:
+            ``[^B_0 T, ^B_1 T, …, ^B_N T]``.
+        """
+        q = self._check_q(q)
+        poses = [self.base.copy()]
+        for i in range(self.dof):
+            poses.append(poses[-1] @ self.link_transform(i, q[i]))
+        return poses
+
+    def fk(self, q: ArrayLike) -> FloatArray:
+        """Reference tool pose ``^B_T T`` (3.6 multiplied out, then the tool transform).
+
+        Args:
+            q: Joint variables [rad] / [m], length ``dof``.
+
+        Returns:
+            The 4×4 pose of the tool frame in the base frame.
+        """
+        return self.frames(q)[-1] @ self.tool
+
+    # ------------------------------------------------------------------ conversion
+    def to_convention(self, convention: str) -> DHTable:
+        """The same arm in the other convention: the tool pose is equal for every q.
+
+        Modified → standard: standard row *i* takes ``θ_i, d_i`` of modified row *i* and
+        ``a_i, α_i`` of modified row *i+1* (the last row gets 0, 0); the first row's
+        ``R_X(α_0) D_X(a_0)`` moves into the base transform. Standard → modified: modified row *i*
+        takes ``α_{i−1}, a_{i−1}`` of standard row *i−1* (the first gets 0, 0); the last row's
+        ``D_X(a_N) R_X(α_N)`` moves into the tool transform. Both follow from
+        ``R_X D_X = D_X R_X`` and regrouping the product.
+
+        Args:
+            convention: ``"modified"`` or ``"standard"``.
+
+        Returns:
+            A new table (``self`` if it already has that convention). Intermediate D-H frames of
+            the two tables differ; base, joints and tool do not.
+        """
+        if convention not in CONVENTIONS:
+            raise InvalidDHTable(
+                f"unknown convention {quote(convention)} (valid: {', '.join(CONVENTIONS)})"
+            )
+        if convention == self.convention:
+            return self
+        links = self.links
+        n = len(links)
+        if self.convention == "modified":
+            new_links = tuple(
+                replace(
+                    links[i],
+                    a=links[i + 1].a if i + 1 < n else 0.0,
+                    alpha=links[i + 1].alpha if i + 1 < n else 0.0,
+                )
+                for i in range(n)
+            )
+            base = self.base @ _rot_x4(links[0].alpha) @ _trans(x=links[0].a)
+            return replace(self, links=new_links, convention="standard", base=base)
+        new_links = tuple(
+            replace(
+                links[i],
+                a=links[i - 1].a if i > 0 else 0.0,
+                alpha=links[i - 1].alpha if i > 0 else 0.0,
+            )
+            for i in range(n)
+        )
+        tool = _trans(x=links[-1].a) @ _rot_x4(links[-1].alpha) @ self.tool
+        return replace(self, links=new_links, convention="modified", tool=tool)
+
+    # ------------------------------------------------------------------ joint placements
+    def joint_placements(self) -> tuple[list[FloatArray], FloatArray]:
+        """The table as a chain of fixed placements and joint motions about local Z.
+
+        Every link transform factors as ``P_i M_i(q_i) Q_i`` with ``M_i`` a rotation about or
+        translation along Z: modified ``P_i = R_X(α_{i−1}) D_X(a_{i−1}) D_Z(d_i) R_Z(θ_i)`` (offsets
+        only), ``Q_i = I``; standard ``P_i = R_Z(θ_i) D_Z(d_i)``, ``Q_i = D_X(a_i) R_X(α_i)``.
+        A URDF joint i then has origin ``Q_{i−1} P_i`` (``^B_0 T P_1`` for the first) and the
+        tool sits at ``Q_N ^N_T T`` from the last moving link.
+
+        Returns:
+            ``(origins, tool_origin)``: the N joint origins, each in its parent link's frame, and
+            the tool transform from the last moving link.
+        """
+        origins: list[FloatArray] = []
+        carry = self.base
+        for link in self.links:
+            if self.convention == "modified":
+                P = _rot_x4(link.alpha) @ _trans(x=link.a) @ _trans(z=link.d) @ _rot_z4(link.theta)
+                Q = np.eye(4)
+            else:
+                P = _rot_z4(link.theta) @ _trans(z=link.d)
+                Q = _trans(x=link.a) @ _rot_x4(link.alpha)
+            origins.append(carry @ P)
+            carry = Q
+        return origins, carry @ self.tool
+
+    def dh_frame_offsets(self) -> list[FloatArray]:
+        """Pose of D-H frame {i} in the frame of moving link i (i = 1 … N).
+
+        Identity in the modified convention (link frame = D-H frame); ``Q_i`` in the standard one.
+        """
+        if self.convention == "modified":
+            return [np.eye(4) for _ in self.links]
+        return [_trans(x=link.a) @ _rot_x4(link.alpha) for link in self.links]
+
+    # ------------------------------------------------------------------ printing
+    def format(self, angle_unit: str = "deg") -> str:
+        """The table in its convention's own notation (Craig's columns for modified D-H).
+
+        Args:
+            angle_unit: ``"deg"`` or ``"rad"`` for the printed angles.
+
+        Returns:
+            A multi-line string: one header row and one row per joint; the joint variable is
+            shown as ``θ1``/``d2`` plus its offset.
+        """
+        if angle_unit not in ANGLE_UNITS:
+            raise InvalidDHTable(f"unknown angle unit {quote(angle_unit)} (valid: deg, rad)")
+        k = 1.0 / ANGLE_UNITS[angle_unit]
+        au = "°" if angle_unit == "deg" else " rad"
+
+        def ang(x: float) -> str:
+            return f"{x * k:.6g}{au}"
+
+        def var(symbol: str, i: int, offset: float, unit: str) -> str:
+            if offset == 0.0:
+                return f"{symbol}{i}"
+            sign = "+" if offset > 0 else "−"
+            shown = abs(offset) * (k if unit == "ang" else 1.0)
+            suffix = au if unit == "ang" else " m"
+            return f"{symbol}{i} {sign} {shown:.6g}{suffix}"
+
+        rows = []
+        for i, link in enumerate(self.links, start=1):
+            if link.is_revolute:
+                theta = var("θ", i, link.theta, "ang")
+                d = f"{link.d:.6g} m"
+            else:
+                theta = ang(link.theta)
+                d = var("d", i, link.d, "len")
+            if self.convention == "modified":
+                rows.append([str(i), ang(link.alpha), f"{link.a:.6g} m", d, theta])
+            else:
+                rows.append([str(i), theta, d, f"{link.a:.6g} m", ang(link.alpha)])
+        if self.convention == "modified":
+            header = ["i", "α_{i−1}", "a_{i−1}", "d_i", "θ_i"]
+        else:
+            header = ["i", "θ_i", "d_i", "a_i", "α_i"]
+        widths = [max(len(r[c]) for r in [header, *rows]) for c in range(len(header))]
+        lines = ["  ".join(cell.rjust(w) for cell, w in zip(r, widths)) for r in [header, *rows]]
+        lines.insert(1, "  ".join("-" * w for w in widths))
+        return "\n".join(lines)
+
+    def __str__(self) -> str:
+        return f"{self.name} ({self.convention} D-H)\n{self.format()}"
+
+    # ------------------------------------------------------------------ dict / YAML
+    def to_dict(self, angle_unit: str = "deg") -> dict[str, Any]:
+        """The table as the YAML mapping read by :func:`table_from_dict` (lengths in metres)."""
+        k = 1.0 / ANGLE_UNITS[angle_unit]
+        links = []
+        for link in self.links:
+            row: dict[str, Any] = {
+                "joint": link.joint,
+                "alpha": link.alpha * k,
+                "a": link.a,
+                "d": link.d,
+                "theta": link.theta * k,
+            }
+            scale = k if link.is_revolute else 1.0
+            row["lower"] = link.lower * scale
+            row["upper"] = link.upper * scale
+            if link.velocity is not None:
+                row["velocity"] = link.velocity * scale
+            if link.effort is not None:
+                row["effort"] = link.effort
+            if link.name is not None:
+                row["name"] = link.name
+            links.append(row)
+        out: dict[str, Any] = {
+            "name": self.name,
+            "convention": self.convention,
+            "units": {"length": "m", "angle": angle_unit},
+            "links": links,
+        }
+        for key, T in (("base", self.base), ("tool", self.tool)):
+            if not np.allclose(T, np.eye(4)):
+                out[key] = {
+                    "xyz": [float(v) for v in T[:3, 3]],
+                    "rpy": [float(v) * k for v in matrix_to_rpy(T[:3, :3])],
+                }
+        if self.description:
+            out["description"] = self.description
+        return out
+
+
+# ---------------------------------------------------------------------- reading tables
+_LINK_KEYS = {"joint", "alpha", "a", "d", "theta", "lower", "upper", "velocity", "effort", "name"}
+_TOP_KEYS = {"name", "convention", "units", "links", "tool", "base", "description"}
+
+
+def _number(value: Any, where: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise InvalidDHTable(f"{where}: expected a number, got {quote(value)}")
+    value = float(value)
+    if not math.isfinite(value):
+        raise InvalidDHTable(f"{where}: must be finite, got {quote(value)}")
+    return value
+
+
+def _pose_from_dict(spec: Any, where: str, length: float, angle: float) -> FloatArray:
+    if not isinstance(spec, Mapping):
+        raise InvalidDHTable(f"{where}: expected a mapping with 'xyz' and/or 'rpy'")
+    unknown = set(spec) - {"xyz", "rpy"}
+    if unknown:
+        first = quote(sorted(unknown, key=str)[0])
+        raise InvalidDHTable(f"{where}: unknown field {first} (valid: xyz, rpy)")
+    parts = {}
+    for key in ("xyz", "rpy"):
+        value = spec.get(key, [0.0, 0.0, 0.0])
+        if not isinstance(value, Sequence) or isinstance(value, str) or len(value) != 3:
+            raise InvalidDHTable(f"{where}.{key}: expected a list of 3 numbers")
+        parts[key] = [_number(v, f"{where}.{key}[{j}]") for j, v in enumerate(value)]
+    T = np.eye(4)
+    T[:3, :3] = rpy_to_matrix(*(v * angle for v in parts["rpy"]))
+    T[:3, 3] = [v * length for v in parts["xyz"]]
+    return T
+
+
+def table_from_dict(spec: Mapping[str, Any], source: str = "table") -> DHTable:
+    """Build a :class:`DHTable` from the YAML mapping format.
+
+    The format (angles in ``units.angle``, lengths in ``units.length``)::
+
+        name: my_arm
+        convention: modified          # or standard
+        units: {length: m, angle: deg}  # length m|cm|mm, angle deg|rad
+        links:
+          - {joint: revolute,  alpha: 0,  a: 0,   d: 0,   theta: 0, lower: -170, upper: 170}
+          - {joint: prismatic, alpha: 90, a: 0,   d: 0.1, theta: 0, lower: 0.0,  upper: 0.5}
+          - {joint: revolute,  alpha: 0,  a: 0.3, d: 0,   theta: 90}
+        tool: {xyz: [0, 0, 0.1], rpy: [0, 0, 0]}   # optional; also 'base'
+
+    Each link may also carry ``velocity``, ``effort`` and ``name``. Missing ``alpha``, ``a``,
+    ``d``, ``theta`` are not allowed (write 0): a forgotten column is a common mistake. Missing
+    limits mean ±π for a revolute joint; a prismatic joint must have both.
+
+    Args:
+        spec: The parsed mapping.
+        source: Where it came from, for error messages.
+
+    Returns:
+        The table.
+
+    Raises:
+        InvalidDHTable: naming the offending field.
+    """
+    if not isinstance(spec, Mapping):
+        raise InvalidDHTable(f"{source}: expected a mapping at the top level")
+    unknown = set(spec) - _TOP_KEYS
+    if unknown:
+        raise InvalidDHTable(
+            f"{source}: unknown field {quote(sorted(unknown, key=str)[0])} "
+            f"(valid: {', '.join(sorted(_TOP_KEYS))})"
+        )
+    for key in ("name", "convention", "links"):
+        if key not in spec:
+            raise InvalidDHTable(f"{source}: missing field {key!r}")
+    units = spec.get("units", {"length": "m", "angle": "rad"})
+    if not isinstance(units, Mapping):
+        raise InvalidDHTable(f"{source}: 'units' must be a mapping like {{length: m, angle: deg}}")
+    unknown = set(units) - {"length", "angle"}
+    if unknown:
+        raise InvalidDHTable(f"{source}: units: unknown field {quote(sorted(unknown, key=str)[0])}")
+    length_unit = units.get("length", "m")
+    angle_unit = units.get("angle", "rad")
+    if length_unit not in LENGTH_UNITS:
+        raise InvalidDHTable(
+            f"{source}: units.length: unknown unit {quote(length_unit)} (valid: m, cm, mm)"
+        )
+    if angle_unit not in ANGLE_UNITS:
+        raise InvalidDHTable(
+            f"{source}: units.angle: unknown unit {quote(angle_unit)} (valid: deg, rad)"
+        )
+    lk, ak = LENGTH_UNITS[length_unit], ANGLE_UNITS[angle_unit]
+
+    convention = spec["convention"]
+    if convention not in CONVENTIONS:
+        raise InvalidDHTable(
+            f"{source}: unknown convention {quote(convention)} (valid: {', '.join(CONVENTIONS)})"
+        )
+    rows = spec["links"]
+    if not isinstance(rows, Sequence) or isinstance(rows, str) or not rows:
+        raise InvalidDHTable(f"{source}: 'links' must be a non-empty list")
+    links = []
+    for i, row in enumerate(rows):
+        where = f"{source}: links[{i}]"
+        if not isinstance(row, Mapping):
+            raise InvalidDHTable(f"{where}: expected a mapping")
+        unknown = set(row) - _LINK_KEYS
+        if unknown:
+            raise InvalidDHTable(
+                f"{where}: unknown field {quote(sorted(unknown, key=str)[0])} "
+                f"(valid: {', '.join(sorted(_LINK_KEYS))})"
+            )
+        joint = row.get("joint")
+        if joint is None:
+            raise InvalidDHTable(f"{where}: missing field 'joint'")
+        if joint not in JOINT_TYPES:
+            raise InvalidDHTable(
+                f"{where}: unknown joint type {quote(joint)} (valid: {', '.join(JOINT_TYPES)})"
+            )
+        values: dict[str, Any] = {"joint": joint}
+        for key in ("alpha", "a", "d", "theta"):
+            if key not in row:
+                raise InvalidDHTable(f"{where}: missing field {key!r}")
+            scale = ak if key in ("alpha", "theta") else lk
+            values[key] = _number(row[key], f"{where}.{key}") * scale
+        q_scale = ak if joint == "revolute" else lk
+        for key in ("lower", "upper", "velocity"):
+            if row.get(key) is not None:
+                values[key] = _number(row[key], f"{where}.{key}") * q_scale
+        if row.get("effort") is not None:
+            values["effort"] = _number(row["effort"], f"{where}.effort")
+        if row.get("name") is not None:
+            if not isinstance(row["name"], str) or not row["name"]:
+                raise InvalidDHTable(f"{where}.name: expected a non-empty string")
+            values["name"] = row["name"]
+        try:
+            links.append(DHLink(**values))
+        except InvalidDHTable as exc:
+            raise InvalidDHTable(f"{where}: {exc}") from None
+    kwargs: dict[str, Any] = {}
+    for key in ("base", "tool"):
+        if spec.get(key) is not None:
+            kwargs[key] = _pose_from_dict(spec[key], f"{source}: {key}", lk, ak)
+    name = spec["name"]
+    if not isinstance(name, str) or not name.strip():
+        raise InvalidDHTable(f"{source}: name: expected a non-empty string")
+    description = spec.get("description", "")
+    if not isinstance(description, str):
+        raise InvalidDHTable(f"{source}: description: expected a string")
+    try:
+        return DHTable(
+            links=tuple(links),
+            convention=convention,
+            name=name,
+            description=description,
+            **kwargs,
+        )
+    except InvalidDHTable as exc:
+        raise InvalidDHTable(f"{source}: {exc}") from None
+
+
+def load_table(path: str | Path) -> DHTable:
+    """Read a D-H table from a YAML file (format: :func:`table_from_dict`).
+
+    Raises:
+        SpecFileError: the file is missing, unreadable or not valid YAML (with its line).
+        InvalidDHTable: the YAML is valid but the table is not.
+    """
+    text = read_text(path, "D-H table (YAML)", limit_name="table_bytes")
+    spec = load_yaml(text, describe_path(path))
+    return table_from_dict(spec, source=describe_path(path))
+
+
+def dump_table(table: DHTable, angle_unit: str = "deg") -> str:
+    """The table as YAML text that :func:`load_table` reads back to the same table."""
+    import yaml
+
+    return yaml.safe_dump(table.to_dict(angle_unit), sort_keys=False, default_flow_style=None)
+
+
+def tool_from_xyz_rpy(xyz: ArrayLike = (0, 0, 0), rpy: ArrayLike = (0, 0, 0)) -> FloatArray:
+    """A 4×4 transform from a translation [m] and X-Y-Z fixed angles [rad]."""
+    return transform(rpy_to_matrix(*np.asarray(rpy, dtype=float)), xyz)
+
+
+__all__ = [
+    "CONVENTIONS",
+    "DHLink",
+    "DHTable",
+    "dump_table",
+    "load_table",
+    "modified_link_transform",
+    "standard_link_transform",
+    "table_from_dict",
+    "tool_from_xyz_rpy",
+]
