@@ -58,7 +58,8 @@ import pinocchio as pin  # noqa: E402
 import manip.kinematics.batch as bf  # noqa: E402
 from manip.codegen.c_emit import batch_source  # noqa: E402
 from manip.codegen.trace import trace_frame  # noqa: E402
-from manip.model.robot import Robot, load  # noqa: E402
+from manip.model.load import load  # noqa: E402
+from manip.model.robot import Robot  # noqa: E402
 
 ROBOTS = ("puma560", "erd:panda")
 RTB_MODELS = {"puma560": ("DH", "Puma560"), "erd:panda": ("", "Panda")}

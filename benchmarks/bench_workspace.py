@@ -51,7 +51,8 @@ import numpy as np  # noqa: E402
 import pinocchio as pin  # noqa: E402
 
 import manip.kinematics.batch as bf  # noqa: E402
-from manip.model.robot import Robot, load  # noqa: E402
+from manip.model.load import load  # noqa: E402
+from manip.model.robot import Robot  # noqa: E402
 from manip.workspace import WorkspaceResult, compute_workspace, sample_configurations  # noqa: E402
 
 ROBOTS = ("puma560", "erd:panda")

@@ -52,9 +52,9 @@ _LAZY_NAMES = {
     "frame_poses": "kinematics",
     "link_poses": "kinematics",
     "Robot": "model.robot",
-    "from_dh": "model.robot",
-    "from_urdf": "model.robot",
-    "load": "model.robot",
+    "from_dh": "model.load",
+    "from_urdf": "model.load",
+    "load": "model.load",
 }
 
 
@@ -79,7 +79,8 @@ if TYPE_CHECKING:
     from manip.description.dh import DHLink, DHTable, load_table, table_from_dict
     from manip.kinematics import fk, fk_batch, frame_poses, jacobians, link_poses, propagation
     from manip.kinematics.jacobians import jacobian, jacobian_batch, joint_torques
-    from manip.model.robot import Robot, from_dh, from_urdf, load
+    from manip.model.load import from_dh, from_urdf, load
+    from manip.model.robot import Robot
 
 __all__ = [
     "DHLink",

@@ -157,6 +157,21 @@ def real_array(
     return arr
 
 
+def vector(value: Any, what: str) -> FloatArray:
+    """A finite real 1-D ``float64`` vector; a row or column (shape (1, n) or (n, 1)) is
+    flattened.
+
+    Raises:
+        InvalidInput: what :func:`real_array` refuses, or another number of dimensions.
+    """
+    arr = real_array(value, what)
+    if arr.ndim > 1 and 1 in arr.shape:
+        arr = arr.reshape(-1)
+    if arr.ndim != 1:
+        raise InvalidInput(f"{what} must be a 1-D vector, got shape {arr.shape}")
+    return arr
+
+
 def fits(count: float = 0.0, nbytes: float = 0.0) -> bool:
     """Whether ``count`` evaluations and ``nbytes`` bytes are within the limits in force: a
     test for the hot paths, which build their messages (and call

@@ -68,7 +68,7 @@ def add_robot_argument(p: argparse.ArgumentParser) -> None:
 
 def load_robot(args: argparse.Namespace, tool_frame: str | None = None):
     """The Robot named by ``args.robot`` (the only place the CLI turns a string into a Robot)."""
-    from manip.model.robot import load
+    from manip.model.load import load
 
     return load(args.robot, tool_frame=tool_frame, mesh_roots=getattr(args, "mesh_root", None))
 

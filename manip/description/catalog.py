@@ -497,7 +497,7 @@ def arm(name: str) -> CatalogArm:
 
 def write_urdfs(folder: str | Path) -> list[Path]:
     """Write ``<name>.urdf`` of every built-in arm into ``folder``; returns the paths."""
-    from manip.description.urdf_writer import urdf_string
+    from manip.description.urdf import urdf_string
 
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)

@@ -25,6 +25,7 @@ from numpy.typing import ArrayLike
 from manip.errors import InvalidInput
 from manip.model.joints import JointKind, joint_kinds
 from manip.safety import quote
+from manip.validate import real_array
 
 #: Position limits beyond this count as none (a URDF without limits, a hand-built model).
 UNBOUNDED = 1e6
@@ -285,19 +286,12 @@ def _rotation():
 
 
 def _real_array(values: ArrayLike, what: str) -> np.ndarray:
-    try:
-        if np.iscomplexobj(values):
-            raise InvalidInput(f"{what}: expected real numbers, got complex values")
-        out = np.asarray(values, dtype=float)
-    except InvalidInput:
-        raise
-    except (TypeError, ValueError):
-        raise InvalidInput(f"{what}: expected numbers, got {quote(values)}") from None
+    """:func:`manip.validate.real_array` of at least one dimension."""
+    out = real_array(values, what)
     if out.ndim == 0:
         raise InvalidInput(f"{what}: expected an array, got the number {quote(values)}")
-    if not np.all(np.isfinite(out)):
-        raise InvalidInput(f"{what}: values must be finite")
     return out
+
 
 
 __all__ = ["UNBOUNDED", "ConfigurationSpace", "JointSlot"]

@@ -14,9 +14,10 @@ import pytest
 import yourdfpy
 
 import manip
-from manip.description import catalog, urdf_writer
+from manip.description import catalog
 from manip.description.dh import DHLink, DHTable
-from manip.description.urdf_writer import HOUSING, URDFOptions, table_to_urdf, urdf_string
+from manip.description.urdf import HOUSING, URDFOptions, table_to_urdf, urdf_string
+from manip.description.urdf.solids import Shape
 
 REPO = Path(__file__).resolve().parents[2]
 RNG = np.random.default_rng(7)
@@ -121,7 +122,7 @@ def test_single_cylinder_inertia_is_analytic():
     np.testing.assert_allclose(link1.inertial.origin[:3, 3], [0, 0, com], atol=1e-15)
     # A solid cylinder's inertia, as the writer computes it for every primitive.
     m, radius, length = 2.0, 0.1, 0.4
-    shape = urdf_writer._Shape("cylinder", np.eye(4), (radius, length), "joint")
+    shape = Shape("cylinder", np.eye(4), (radius, length), "joint")
     inertia = shape.inertia(m / (math.pi * radius**2 * length))
     ixx = m * (3 * radius**2 + length**2) / 12
     np.testing.assert_allclose(inertia.inertia, np.diag([ixx, ixx, m * radius**2 / 2]), atol=1e-15)

@@ -17,7 +17,8 @@ from manip.codegen.trace import UnsupportedJoint, trace_frame
 from manip.description.catalog import ARMS
 from manip.errors import InvalidInput, ManipError
 from manip.kinematics import fk_batch as robot_fk_batch
-from manip.model.robot import Robot, load
+from manip.model.load import load
+from manip.model.robot import Robot
 
 BACKENDS = ("numpy", "compiled", "auto")
 TOL = 1e-12

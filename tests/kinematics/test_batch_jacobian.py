@@ -15,7 +15,8 @@ from manip.codegen.c_emit import batch_source
 from manip.codegen.trace import UnsupportedJoint, trace_frame
 from manip.description.catalog import ARMS
 from manip.errors import InvalidInput
-from manip.model.robot import Robot, load
+from manip.model.load import load
+from manip.model.robot import Robot
 
 BACKENDS = ("numpy", "compiled", "auto")
 REFERENCES = {

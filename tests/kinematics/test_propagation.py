@@ -21,7 +21,7 @@ from manip.kinematics.propagation import (
     propagate_forces,
     tool_twist,
 )
-from manip.model.robot import from_dh
+from manip.model.load import from_dh
 from manip.spatial import unskew
 
 L1, L2 = catalog.PLANAR2R_L1, catalog.PLANAR2R_L2

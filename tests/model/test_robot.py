@@ -142,7 +142,7 @@ def test_check_q():
         robot.check_q(np.zeros(5))
     with pytest.raises(InvalidInput, match="finite"):
         robot.check_q([0, 0, np.nan, 0, 0, 0])
-    with pytest.raises(InvalidInput, match="expected numbers"):
+    with pytest.raises(InvalidInput, match="must be an array of numbers"):
         robot.check_q(["a", 0, 0, 0, 0, 0])
     outside = np.array([0, 1.0, 0, 0, 0, 0])  # θ2 upper limit is 45°
     with pytest.warns(JointLimitWarning, match=r"joint2=1 not in \[-3.92699, 0.785398\]"):
@@ -247,7 +247,7 @@ def test_pairs_overlapping_by_construction_are_dropped_others_kept():
     # as do pairs that never meet.
     import coal
 
-    from manip.model.robot import set_self_collision_pairs
+    from manip.model.self_collision import set_self_collision_pairs
 
     model = pin.Model()
     parent = 0

@@ -1,7 +1,7 @@
-"""D-H table → URDF, written through yourdfpy's object model.
+"""The layout of a generated arm: which primitives dress each link of a D-H table, and where.
 
-The URDF is the handover between a D-H description and every analysis: Pinocchio's own parser
-loads it (see :mod:`manip.model.robot`). Its structure:
+The URDF (:mod:`manip.description.urdf.writer`) is the handover between a D-H description and
+every analysis: Pinocchio's own parser loads it (see :mod:`manip.model.load`). Its structure:
 
 * ``base_link`` is the robot's base frame {B}; ``link1`` … ``linkN`` are the moving links, joint
   ``i`` (revolute or prismatic, always about/along the child's local Z) moving ``link{i}``;
@@ -14,7 +14,7 @@ loads it (see :mod:`manip.model.robot`). Its structure:
   the base to ``(1 − taper) r`` at the tool (35 % thinner by default, as real arms are). It is
   built to be a conservative proxy of a real arm that does not touch itself where the real arm
   moves freely, so that self-collision checks (see
-  :func:`manip.model.robot.set_self_collision_pairs`)
+  :func:`manip.model.self_collision.set_self_collision_pairs`)
   report real contacts only. The rules:
 
   - **Housings.** A cylinder on each revolute axis (radius and half length ``1.3 r``); on each
@@ -60,15 +60,25 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING
 
 import numpy as np
-import pinocchio as pin
-
-if TYPE_CHECKING:
-    import yourdfpy
 
 from manip.description.dh import DHTable
+from manip.description.urdf.solids import (
+    EPS,
+    Z_AXIS,
+    Ball,
+    Cylinder,
+    Shape,
+    Solid,
+    apply,
+    frame_along,
+    is_parallel,
+    norm,
+    normal_path,
+    off_axis,
+    trimmed,
+)
 from manip.spatial import FloatArray
 
 LINK_COLOR = (0.93, 0.55, 0.14, 1.0)
@@ -91,8 +101,6 @@ QUILL = 0.6  #: radius of a roll housing coaxial with the prismatic member it si
 KNUCKLE = 0.6  #: joint anchors closer than this share a knuckle
 MIN_HOUSING = 0.5  #: a housing clipped shorter than this is left out
 
-_Z = np.array([0.0, 0.0, 1.0])
-_EPS = 1e-9
 
 
 @dataclass(frozen=True)
@@ -126,258 +134,23 @@ class URDFOptions:
 
 
 @dataclass
-class _Shape:
-    kind: str  # "cylinder" | "box" | "sphere"
-    placement: FloatArray  # 4×4 in the link frame
-    dims: tuple[float, ...]  # cylinder (radius, length), box (x, y, z), sphere (radius,)
-    material: str
-
-    def geometry(self) -> yourdfpy.Geometry:
-        import yourdfpy
-
-        if self.kind == "cylinder":
-            return yourdfpy.Geometry(cylinder=yourdfpy.Cylinder(*self.dims))
-        if self.kind == "box":
-            return yourdfpy.Geometry(box=yourdfpy.Box(np.array(self.dims)))
-        return yourdfpy.Geometry(sphere=yourdfpy.Sphere(*self.dims))
-
-    def inertia(self, density: float) -> pin.Inertia:
-        if self.kind == "cylinder":
-            r, h = self.dims
-            local = pin.Inertia.FromCylinder(density * math.pi * r * r * h, r, h)
-        elif self.kind == "box":
-            x, y, z = self.dims
-            local = pin.Inertia.FromBox(density * x * y * z, x, y, z)
-        else:
-            (r,) = self.dims
-            local = pin.Inertia.FromSphere(density * 4.0 / 3.0 * math.pi * r**3, r)
-        return pin.SE3(self.placement[:3, :3], self.placement[:3, 3]).act(local)
-
-
-def _cross(a: FloatArray, b: FloatArray) -> FloatArray:
-    return np.array(
-        [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
-    )
-
-
-def _norm(v: FloatArray) -> float:
-    return math.sqrt(float(v @ v))
-
-
-def _frame_along(p0: FloatArray, p1: FloatArray) -> FloatArray:
-    """Placement whose Z axis points from p0 to p1, origin at their midpoint."""
-    u = p1 - p0
-    u = u / _norm(u)
-    T = np.eye(4)
-    if abs(u[2]) > 1.0 - 1e-12:  # along ±Z: keep the frame's axes (a clean URDF origin)
-        T[:3, :3] = np.eye(3) if u[2] > 0 else np.diag([1.0, -1.0, -1.0])
-    else:
-        helper = np.array([1.0, 0.0, 0.0]) if abs(u[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
-        x = _cross(helper, u)
-        x /= _norm(x)
-        T[:3, 0], T[:3, 1], T[:3, 2] = x, _cross(u, x), u
-    T[:3, 3] = 0.5 * (p0 + p1)
-    return T
-
-
-def _apply(T: FloatArray, p: FloatArray) -> FloatArray:
-    return T[:3, :3] @ p + T[:3, 3]
-
-
-def _off_axis(p: FloatArray) -> float:
-    """Distance of a point from the local Z axis."""
-    return math.hypot(float(p[0]), float(p[1]))
-
-
-def _parallel(u: FloatArray) -> bool:
-    return abs(float(u[2])) > 1.0 - _EPS
-
-
-# ---------------------------------------------------------------------- solids for trimming
-@dataclass(frozen=True)
-class _Cylinder:
-    """A cylinder of a link: axis through ``origin`` along unit ``axis``, from ``lo`` to ``hi``."""
-
-    origin: FloatArray
-    axis: FloatArray
-    lo: float
-    hi: float
+class LinkShapes:
     radius: float
-    flat: bool = False  # box-like (a sleeve): a rod ends flush on a flat face
-
-    def moved(self, T: FloatArray) -> _Cylinder:
-        return _Cylinder(
-            _apply(T, self.origin), T[:3, :3] @ self.axis, self.lo, self.hi, self.radius, self.flat
-        )
-
-    @property
-    def centre(self) -> FloatArray:
-        return self.origin + 0.5 * (self.lo + self.hi) * self.axis
-
-    def extent(self, u: FloatArray) -> float:
-        """Half extent along the unit direction ``u``, from the centre."""
-        c = abs(float(self.axis @ u))
-        return 0.5 * (self.hi - self.lo) * c + self.radius * math.sqrt(max(0.0, 1.0 - c * c))
-
-    def entry(self, p0: FloatArray, p1: FloatArray, r: float) -> float | None:
-        """How far along the rod p0 → p1 (radius ``r``) it can go before its end disk leaves
-        the outside of this cylinder, i.e. where it ends flush in it; ``None`` if it misses."""
-        d = p1 - p0
-        length = _norm(d)
-        if length < _EPS:
-            return None
-        d = d / length
-        u = self.axis
-        c = float(d @ u)
-        s = math.sqrt(max(0.0, 1.0 - c * c))
-        R = (
-            self.radius
-            if self.flat
-            else math.sqrt(max(self.radius**2 - r**2, 0.09 * self.radius**2))
-        )
-        lo, hi = self.lo + r * s, self.hi - r * s
-        if hi < lo:
-            lo = hi = 0.5 * (self.lo + self.hi)
-        w = p0 - self.origin
-        a0 = float(w @ u)
-        if abs(c) < 1e-12:
-            if not lo <= a0 <= hi:
-                return None
-            axial = (-math.inf, math.inf)
-        else:
-            t1, t2 = (lo - a0) / c, (hi - a0) / c
-            axial = (min(t1, t2), max(t1, t2))
-        wp, dp = w - a0 * u, d - c * u
-        A, B, C = float(dp @ dp), 2.0 * float(wp @ dp), float(wp @ wp) - R * R
-        if A < 1e-12:
-            if C > 0:
-                return None
-            radial = (-math.inf, math.inf)
-        else:
-            disc = B * B - 4.0 * A * C
-            if disc < 0:
-                return None
-            q = math.sqrt(disc)
-            radial = ((-B - q) / (2 * A), (-B + q) / (2 * A))
-        a, b = max(axial[0], radial[0], 0.0), min(axial[1], radial[1], length)
-        return a if a <= b else None
-
-
-@dataclass(frozen=True)
-class _Ball:
-    """A sphere. ``clear``: a rod must keep its whole body out of it; else it may end flush in
-    it (its end disk just inside)."""
-
-    centre: FloatArray
-    radius: float
-    clear: bool = False
-
-    def moved(self, T: FloatArray) -> _Ball:
-        return _Ball(_apply(T, self.centre), self.radius, self.clear)
-
-    def entry(self, p0: FloatArray, p1: FloatArray, r: float) -> float | None:
-        d = p1 - p0
-        length = _norm(d)
-        d = d / length
-        w = self.centre - p0
-        t = float(w @ d)  # the centre's projection on the rod's axis
-        if self.clear:  # the end disk (or the side) no nearer than the radius
-            side = max(0.0, _norm(w - t * d) - r)
-            if side >= self.radius:
-                return None
-            s = t - math.sqrt(self.radius**2 - side**2)
-            return max(s, 0.0) if s < length else None
-        R = math.sqrt(max(self.radius**2 - r**2, 0.09 * self.radius**2))
-        B, C = -2.0 * t, float(w @ w) - R * R
-        disc = B * B - 4.0 * C
-        if disc < 0:
-            return None
-        q = math.sqrt(disc)
-        a, b = max((-B - q) / 2.0, 0.0), min((-B + q) / 2.0, length)
-        return a if a <= b else None
-
-
-_Solid = _Cylinder | _Ball
-
-
-def _trimmed(
-    points: list[FloatArray], r: float, end: list[_Solid], start: list[_Solid]
-) -> list[tuple[FloatArray, FloatArray]]:
-    """The segments of a polyline, cut where they enter ``end`` solids (walking forward) and
-    where they leave ``start`` solids (walking back); segments wholly inside are dropped."""
-    segs = [
-        (points[k], points[k + 1])
-        for k in range(len(points) - 1)
-        if _norm(points[k + 1] - points[k]) > _EPS
-    ]
-    while segs and end:
-        p0, p1 = segs[-1]
-        hits = [s for s in (t.entry(p0, p1, r) for t in end) if s is not None]
-        if not hits:
-            break
-        s = min(hits)
-        if s <= _EPS:
-            segs.pop()
-            continue
-        segs[-1] = (p0, p0 + (p1 - p0) * (s / _norm(p1 - p0)))
-        break
-    while segs and start:
-        p0, p1 = segs[0]
-        hits = [s for s in (t.entry(p1, p0, r) for t in start) if s is not None]
-        if not hits:
-            break
-        s = min(hits)
-        if s <= _EPS:
-            segs.pop(0)
-            continue
-        segs[0] = (p1 + (p0 - p1) * (s / _norm(p1 - p0)), p1)
-        break
-    return [(a, b) for a, b in segs if _norm(b - a) > 1e-6]
-
-
-def _normal_path(A: FloatArray, T_next: FloatArray, c_next: float) -> list[FloatArray]:
-    """Points from ``A`` (on this link's Z axis) to the next joint's anchor, ``c_next`` along
-    its axis from its origin, through the common normal of the two axes.
-
-    For a D-H chain the normal's foot on this axis is the origin, so from the origin the path
-    is "along the common normal, then along the next axis"; parallel axes take the normal
-    through ``A``.
-    """
-    z1, p = T_next[:3, 2], T_next[:3, 3]
-    B = p + c_next * z1
-    n = _cross(_Z, z1)
-    if _norm(n) < _EPS:
-        foot0, foot1 = A, B - float((B - A) @ _Z) * _Z
-    else:
-        # Solve s z0 − t z1 + w n = p: the feet are s z0 on this axis and p + t z1 on the next.
-        s, t, _ = np.linalg.solve(np.column_stack([_Z, -z1, n]), p)
-        foot0, foot1 = s * _Z, p + t * z1
-    points = [A]
-    for q in (foot0, foot1, B):
-        if _norm(q - points[-1]) > _EPS:
-            points.append(q)
-    return points
-
-
-# ---------------------------------------------------------------------- layout of the arm
-@dataclass
-class _Link:
-    radius: float
-    shapes: list[_Shape] = field(default_factory=list)
+    shapes: list[Shape] = field(default_factory=list)
 
     def rod(self, p0: FloatArray, p1: FloatArray) -> None:
         self.shapes.append(
-            _Shape("cylinder", _frame_along(p0, p1), (self.radius, _norm(p1 - p0)), "link")
+            Shape("cylinder", frame_along(p0, p1), (self.radius, norm(p1 - p0)), "link")
         )
 
-    def cylinder(self, c: _Cylinder, material: str) -> None:
+    def cylinder(self, c: Cylinder, material: str) -> None:
         p0, p1 = c.origin + c.lo * c.axis, c.origin + c.hi * c.axis
         self.shapes.append(
-            _Shape("cylinder", _frame_along(p0, p1), (c.radius, c.hi - c.lo), material)
+            Shape("cylinder", frame_along(p0, p1), (c.radius, c.hi - c.lo), material)
         )
 
 
-class _Layout:
+class Layout:
     """Geometry of every link of a D-H arm (the rules are in the module docstring).
 
     Body ``i`` is ``base_link`` for 0 and ``link{i}`` else; joint ``j`` (1 … N) moves body ``j``;
@@ -398,7 +171,7 @@ class _Layout:
         for j in range(1, n + 1):  # a sleeve sits where the member's tip is at its lowest
             if not self.rev[j - 1]:
                 self.c[j] = min(table.links[j - 1].lower, 0.0)
-        self.housing: dict[int, _Cylinder | None] = {}
+        self.housing: dict[int, Cylinder | None] = {}
         self._housings()
         self.paths = [self._path(i) for i in range(n + 1)]
         self.groups: list[list[int]] = []
@@ -408,14 +181,14 @@ class _Layout:
         self.flange_radius = FLANGE_RADIUS
         self._quill_rolls()
         self._last_housing()
-        self.flange = _Cylinder(
-            _apply(self.T_tool, np.zeros(3)),
+        self.flange = Cylinder(
+            apply(self.T_tool, np.zeros(3)),
             self.T_tool[:3, 2].copy(),
             -FLANGE_THICKNESS * self.rb[n],
             0.0,
             self.flange_radius * self.rb[n],
         )
-        self.bodies = [_Link(self.rb[i]) for i in range(n + 1)]
+        self.bodies = [LinkShapes(self.rb[i]) for i in range(n + 1)]
         for j in range(1, n + 1):
             if self.housing[j] is not None:
                 self.bodies[j].cylinder(self.housing[j], "joint")
@@ -429,8 +202,8 @@ class _Layout:
         n = self.n
         lengths = []
         for i in range(n + 1):
-            pts = _normal_path(np.zeros(3), self.T[i] if i < n else self.T_tool, 0.0)
-            lengths.append(sum(_norm(pts[k + 1] - pts[k]) for k in range(len(pts) - 1)))
+            pts = normal_path(np.zeros(3), self.T[i] if i < n else self.T_tool, 0.0)
+            lengths.append(sum(norm(pts[k + 1] - pts[k]) for k in range(len(pts) - 1)))
         s = np.concatenate([[0.0], np.cumsum(lengths)])
         total = float(s[-1])
         self.rb = [self.r] + [
@@ -439,10 +212,10 @@ class _Layout:
         ]
 
     def anchor(self, j: int) -> FloatArray:
-        return self.c[j] * _Z
+        return self.c[j] * Z_AXIS
 
     def anchor_in_parent(self, j: int) -> FloatArray:
-        return _apply(self.T[j - 1], self.anchor(j))
+        return apply(self.T[j - 1], self.anchor(j))
 
     # -- rules
     def _parallel_runs(self) -> None:
@@ -451,7 +224,7 @@ class _Layout:
         j = 1
         while j <= n:
             b = j
-            while b < n and rev[b - 1] and rev[b] and _parallel(T[b][:3, 2]):
+            while b < n and rev[b - 1] and rev[b] and is_parallel(T[b][:3, 2]):
                 b += 1
             if b > j:
                 M = np.eye(4)
@@ -474,15 +247,15 @@ class _Layout:
                 up = self.span_extra[j]
                 lo = min(lo, up - self.rb[j - 1], -rj)
                 hi = max(hi, up + self.rb[j - 1], rj)
-            self.housing[j] = _Cylinder(np.zeros(3), _Z.copy(), lo, hi, HOUSING * rj)
+            self.housing[j] = Cylinder(np.zeros(3), Z_AXIS.copy(), lo, hi, HOUSING * rj)
 
     def _path(self, i: int) -> list[FloatArray]:
         A = np.zeros(3) if i == 0 or not self.rev[i - 1] else self.anchor(i)  # a member: its tip
         if i == self.n:
-            return _normal_path(A, self.T_tool, 0.0)
+            return normal_path(A, self.T_tool, 0.0)
         if i + 1 in self.span_extra:  # the upper arm of a run: straight, at its offset
-            return [A, _apply(self.T[i], self.span_extra[i + 1] * _Z)]
-        return _normal_path(A, self.T[i], self.c[i + 1])
+            return [A, apply(self.T[i], self.span_extra[i + 1] * Z_AXIS)]
+        return normal_path(A, self.T[i], self.c[i + 1])
 
     def _knuckles(self) -> None:
         """Group joints with coincident anchors; nest the later housings; collar a roll joint."""
@@ -494,7 +267,7 @@ class _Layout:
                 g[-1] < n
                 and rev[g[-1] - 1]
                 and rev[g[-1]]
-                and _norm(self.anchor_in_parent(g[-1] + 1) - self.anchor(g[-1]))
+                and norm(self.anchor_in_parent(g[-1] + 1) - self.anchor(g[-1]))
                 < KNUCKLE * rb[g[-1]]
             ):
                 g.append(g[-1] + 1)
@@ -506,24 +279,24 @@ class _Layout:
                 continue
             a = k = g[0]
             incoming = self.paths[a - 1]
-            length = _norm(incoming[-1] - incoming[-2]) if len(incoming) >= 2 else 0.0
-            if length > _EPS:
+            length = norm(incoming[-1] - incoming[-2]) if len(incoming) >= 2 else 0.0
+            if length > EPS:
                 d = self.T[a - 1][:3, :3].T @ ((incoming[-1] - incoming[-2]) / length)
                 knuckle = self.housing[a + 1].moved(self.T[a])
-                setback = knuckle.extent(_Z) + COLLAR_GAP * rb[a]
+                setback = knuckle.extent(Z_AXIS) + COLLAR_GAP * rb[a]
                 collar = 2.0 * HOUSING * rb[a]
-                if _parallel(d) and length > setback + collar + 0.5 * rb[a]:
+                if is_parallel(d) and length > setback + collar + 0.5 * rb[a]:
                     back = -1.0 if d[2] > 0 else 1.0
                     lo, hi = (
                         (setback, setback + collar) if back > 0 else (-setback - collar, -setback)
                     )
-                    self.housing[a] = _Cylinder(np.zeros(3), _Z.copy(), lo, hi, HOUSING * rb[a])
+                    self.housing[a] = Cylinder(np.zeros(3), Z_AXIS.copy(), lo, hi, HOUSING * rb[a])
                     self.collars[a] = back * setback
                     k = a + 1
             for m in g:
                 if m > k:
-                    self.housing[m] = _Cylinder(
-                        np.zeros(3), _Z.copy(), -NESTED * rb[m], NESTED * rb[m], NESTED * rb[m]
+                    self.housing[m] = Cylinder(
+                        np.zeros(3), Z_AXIS.copy(), -NESTED * rb[m], NESTED * rb[m], NESTED * rb[m]
                     )
                     self.nested.add(m)
 
@@ -532,8 +305,8 @@ class _Layout:
             h = self.housing[j]
             if self.rev[j - 1] and not self.rev[j - 2] and h is not None:
                 T = self.T[j - 1]
-                if _parallel(T[:3, 2]) and _off_axis(_apply(T, self.anchor(j))) < 0.1 * self.rb[j]:
-                    self.housing[j] = _Cylinder(h.origin, h.axis, h.lo, h.hi, QUILL * self.rb[j])
+                if is_parallel(T[:3, 2]) and off_axis(apply(T, self.anchor(j))) < 0.1 * self.rb[j]:
+                    self.housing[j] = Cylinder(h.origin, h.axis, h.lo, h.hi, QUILL * self.rb[j])
                     if j == self.n:  # and the flange it turns
                         self.flange_radius = min(self.flange_radius, QUILL)
 
@@ -545,7 +318,7 @@ class _Layout:
             return
         lo, hi = h.lo, h.hi
         p, z = self.T_tool[:3, 3], self.T_tool[:3, 2]
-        if _off_axis(p) < 0.1 * rb[n] and _parallel(z):
+        if off_axis(p) < 0.1 * rb[n] and is_parallel(z):
             f, out = float(p[2]), 1.0 if z[2] > 0 else -1.0
             if out > 0:
                 hi = min(hi, f - FLANGE_THICKNESS * rb[n])
@@ -554,7 +327,7 @@ class _Layout:
             incoming = self.paths[n - 1]
             if len(incoming) >= 2:
                 d = self.T[n - 1][:3, :3].T @ (incoming[-1] - incoming[-2])
-                if abs(float(d[2])) < _EPS * max(1.0, _norm(d)):  # arriving across the axis
+                if abs(float(d[2])) < EPS * max(1.0, norm(d)):  # arriving across the axis
                     if out > 0:
                         lo = max(lo, self.c[n] - rb[n - 1])
                     else:
@@ -563,36 +336,36 @@ class _Layout:
             if n >= 2 and previous is not None and n not in self.nested:
                 prev = previous.moved(np.linalg.inv(self.T[n - 1]))
                 q = prev.centre
-                if _off_axis(q) < 0.1 * rb[n]:  # the previous knuckle is on this axis
-                    clear = prev.extent(_Z) + rb[n - 1]
+                if off_axis(q) < 0.1 * rb[n]:  # the previous knuckle is on this axis
+                    clear = prev.extent(Z_AXIS) + rb[n - 1]
                     if q[2] < f:
                         lo = max(lo, float(q[2]) + clear)
                     else:
                         hi = min(hi, float(q[2]) - clear)
         radius = h.radius
-        if _norm(p - self.anchor(n)) < FLANGE_MODULE * rb[n]:  # a flange module, not an elbow
+        if norm(p - self.anchor(n)) < FLANGE_MODULE * rb[n]:  # a flange module, not an elbow
             radius = min(radius, LAST_HOUSING * rb[n])
         if hi - lo < MIN_HOUSING * rb[n]:
             self.housing[n] = None
         else:
-            self.housing[n] = _Cylinder(h.origin, h.axis, lo, hi, radius)
+            self.housing[n] = Cylinder(h.origin, h.axis, lo, hi, radius)
 
     def _base(self, base_height: float | None) -> None:
         r, T0 = self.r, self.T[0]
         top = 0.0
         first = self.housing[1]
-        if first is not None and _parallel(T0[:3, 2]) and _off_axis(T0[:3, 3]) < _EPS:
+        if first is not None and is_parallel(T0[:3, 2]) and off_axis(T0[:3, 3]) < EPS:
             h1 = first.moved(T0)
-            bottom = float(h1.centre[2]) - h1.extent(_Z)
+            bottom = float(h1.centre[2]) - h1.extent(Z_AXIS)
             if bottom < 0.0:  # {B} at the shoulder: a turret as tall as the upper arm
-                long = [_norm(T[:3, 3]) for T in self.T[1:]]
+                long = [norm(T[:3, 3]) for T in self.T[1:]]
                 long = [x for x in long if x > 2.0 * HOUSING * r]
                 top = -(long[0] if long else 2.0 * HOUSING * r)
                 to_body = np.linalg.inv(T0)
-                self.bodies[1].rod(_apply(to_body, bottom * _Z), _apply(to_body, top * _Z))
+                self.bodies[1].rod(apply(to_body, bottom * Z_AXIS), apply(to_body, top * Z_AXIS))
         h = base_height if base_height is not None else 2.0 * r
         self.bodies[0].cylinder(
-            _Cylinder(np.zeros(3), _Z.copy(), top - h, top, PEDESTAL * r), "base"
+            Cylinder(np.zeros(3), Z_AXIS.copy(), top - h, top, PEDESTAL * r), "base"
         )
 
     def _prismatic(self) -> None:
@@ -607,13 +380,13 @@ class _Layout:
             length = full
             tip = self.housing.get(j + 1) if j < n else None
             if tip is not None and tip.radius > MEMBER * rb[j]:
-                s = tip.moved(self.T[j]).entry(-full * _Z, np.zeros(3), MEMBER * rb[j])
+                s = tip.moved(self.T[j]).entry(-full * Z_AXIS, np.zeros(3), MEMBER * rb[j])
                 if s is not None and s > 0.5 * full:
                     length = s
             P = np.eye(4)
             P[2, 3] = -full + 0.5 * length
             w = 2.0 * MEMBER * rb[j]
-            self.bodies[j].shapes.append(_Shape("box", P, (w, w, length), "joint"))
+            self.bodies[j].shapes.append(Shape("box", P, (w, w, length), "joint"))
             inner, outer, half = self._sleeve(j)
             mid, wall = 0.5 * (inner + outer), outer - inner
             for x, y, dims in (
@@ -624,14 +397,14 @@ class _Layout:
             ):
                 D = np.eye(4)
                 D[:3, 3] = x, y, self.c[j]
-                self.bodies[j - 1].shapes.append(_Shape("box", self.T[j - 1] @ D, dims, "link"))
+                self.bodies[j - 1].shapes.append(Shape("box", self.T[j - 1] @ D, dims, "link"))
 
     def _sleeve(self, j: int) -> tuple[float, float, float]:
         rp = self.rb[j - 1]
         inner = MEMBER * self.rb[j]  # the member slides in it
         return inner, max(SLEEVE_OUTER * rp, inner + 0.3 * rp), SLEEVE_HALF_HEIGHT * rp
 
-    def _end_solids(self, i: int) -> list[_Solid]:
+    def _end_solids(self, i: int) -> list[Solid]:
         """What a rod of body i runs into at the next joint (in body i's frame)."""
         n = self.n
         if i == n:
@@ -640,8 +413,8 @@ class _Layout:
         if not self.rev[j - 1]:
             _, outer, half = self._sleeve(j)
             T, c = self.T[i], self.c[j]
-            return [_Cylinder(T[:3, 3].copy(), T[:3, 2].copy(), c - half, c + half, outer, True)]
-        out: list[_Solid] = []
+            return [Cylinder(T[:3, 3].copy(), T[:3, 2].copy(), c - half, c + half, outer, True)]
+        out: list[Solid] = []
         h = self.housing[j]
         if h is not None:
             out.append(h.moved(self.T[i]))
@@ -650,137 +423,23 @@ class _Layout:
         later = [m for m in self.group_of[j] if m > j and m in self.nested]
         if later:  # keep clear of housings nested further on (links not adjacent to i)
             radius = math.sqrt(2.0) * NESTED * self.rb[max(later)] + 0.05 * self.rb[i]
-            out.append(_Ball(self.anchor_in_parent(j), radius, clear=True))
+            out.append(Ball(self.anchor_in_parent(j), radius, clear=True))
         return out
 
     def _rods(self) -> None:
         for i in range(self.n + 1):
-            start: list[_Solid] = []
+            start: list[Solid] = []
             h = self.housing.get(i)
             if i > 0 and h is not None and i not in self.collars:
                 start.append(h)
-            for p0, p1 in _trimmed(self.paths[i], self.rb[i], self._end_solids(i), start):
+            for p0, p1 in trimmed(self.paths[i], self.rb[i], self._end_solids(i), start):
                 self.bodies[i].rod(p0, p1)
             if i in self.collars:  # the roll link from its collar to the knuckle
-                stub = [self.collars[i] * _Z, np.zeros(3)]
+                stub = [self.collars[i] * Z_AXIS, np.zeros(3)]
                 knuckle = self.housing[i + 1].moved(self.T[i])
-                solids: list[_Solid] = [knuckle]
+                solids: list[Solid] = [knuckle]
                 if any(m > i + 1 for m in self.group_of[i] if m in self.nested):
                     # links beyond the knuckle leave from inside it: stop at its surface
-                    solids.append(_Ball(np.zeros(3), knuckle.extent(_Z), clear=True))
-                for p0, p1 in _trimmed(stub, self.rb[i], solids, []):
+                    solids.append(Ball(np.zeros(3), knuckle.extent(Z_AXIS), clear=True))
+                for p0, p1 in trimmed(stub, self.rb[i], solids, []):
                     self.bodies[i].rod(p0, p1)
-
-
-# ---------------------------------------------------------------------- URDF
-def _link(name: str, shapes: list[_Shape], density: float) -> yourdfpy.Link:
-    import yourdfpy
-
-    visuals, collisions = [], []
-    total: pin.Inertia | None = None
-    for k, shape in enumerate(shapes):
-        material = yourdfpy.Material(name=shape.material)
-        visuals.append(
-            yourdfpy.Visual(
-                name=f"{name}_visual{k}",
-                origin=shape.placement,
-                geometry=shape.geometry(),
-                material=material,
-            )
-        )
-        collisions.append(
-            yourdfpy.Collision(
-                name=f"{name}_collision{k}", origin=shape.placement, geometry=shape.geometry()
-            )
-        )
-        inertia = shape.inertia(density)
-        total = inertia if total is None else total + inertia
-    inertial = None
-    if total is not None and total.mass > 0:
-        origin = np.eye(4)
-        origin[:3, 3] = total.lever
-        inertial = yourdfpy.Inertial(origin=origin, mass=float(total.mass), inertia=total.inertia)
-    return yourdfpy.Link(name=name, inertial=inertial, visuals=visuals, collisions=collisions)
-
-
-def _fixed(name: str, parent: str, child: str, origin: FloatArray) -> yourdfpy.Joint:
-    import yourdfpy
-
-    return yourdfpy.Joint(name=name, type="fixed", parent=parent, child=child, origin=origin)
-
-
-def table_to_urdf(table: DHTable, options: URDFOptions | None = None) -> yourdfpy.URDF:
-    """Build the URDF of a D-H table (structure in the module docstring).
-
-    Args:
-        table: The arm.
-        options: Geometry and mass settings.
-
-    Returns:
-        A :class:`yourdfpy.URDF` (no scene graph built); ``urdf_string`` writes its XML.
-    """
-    import yourdfpy
-
-    options = options or URDFOptions()
-    layout = _Layout(table, options.radius_for(table), options)
-    density = options.density
-    origins, tool_origin = layout.T, layout.T_tool
-    dh_offsets = table.dh_frame_offsets()
-    names = table.joint_names
-    n = table.dof
-
-    links: list[yourdfpy.Link] = [_link("base_link", layout.bodies[0].shapes, density)]
-    joints: list[yourdfpy.Joint] = []
-    links.append(yourdfpy.Link(name="dh_frame0"))
-    joints.append(_fixed("dh_frame0_fixed", "base_link", "dh_frame0", table.base))
-    for i, link in enumerate(table.links):
-        child = f"link{i + 1}"
-        links.append(_link(child, layout.bodies[i + 1].shapes, density))
-        parent = "base_link" if i == 0 else f"link{i}"
-        limit = yourdfpy.Limit(
-            effort=0.0 if link.effort is None else link.effort,
-            velocity=0.0 if link.velocity is None else link.velocity,
-            lower=link.lower,
-            upper=link.upper,
-        )
-        joints.append(
-            yourdfpy.Joint(
-                name=names[i],
-                type=link.joint,
-                parent=parent,
-                child=child,
-                origin=origins[i],
-                axis=np.array([0.0, 0.0, 1.0]),
-                limit=limit,
-            )
-        )
-        links.append(yourdfpy.Link(name=f"dh_frame{i + 1}"))
-        joints.append(_fixed(f"dh_frame{i + 1}_fixed", child, f"dh_frame{i + 1}", dh_offsets[i]))
-
-    flange = layout.flange.moved(np.linalg.inv(tool_origin))  # in the tool frame
-    tool = _Link(layout.rb[n])
-    tool.cylinder(flange, "tool")
-    links.append(_link("tool", tool.shapes, density))
-    joints.append(_fixed("tool_fixed", f"link{n}", "tool", tool_origin))
-
-    materials = [
-        yourdfpy.Material(name=key, color=yourdfpy.Color(np.array(rgba)))
-        for key, rgba in (
-            ("link", LINK_COLOR),
-            ("joint", JOINT_COLOR),
-            ("base", BASE_COLOR),
-            ("tool", TOOL_COLOR),
-        )
-    ]
-    robot = yourdfpy.Robot(name=table.name, links=links, joints=joints, materials=materials)
-    return yourdfpy.URDF(robot=robot, build_scene_graph=False, load_meshes=False)
-
-
-def urdf_string(table: DHTable, options: URDFOptions | None = None) -> str:
-    """The URDF XML of a D-H table (see :func:`table_to_urdf`)."""
-    urdf = table_to_urdf(table, options)
-    # yourdfpy builds the XML tree; lxml serialises it (yourdfpy's write_xml_string drops options).
-    from lxml import etree
-
-    tree = urdf.write_xml()
-    return etree.tostring(tree, pretty_print=True, xml_declaration=True, encoding="UTF-8").decode()
