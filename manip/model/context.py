@@ -16,7 +16,7 @@ from __future__ import annotations
 import threading
 from collections.abc import Callable, Hashable
 from dataclasses import dataclass, field
-from typing import Any, TypeVar
+from typing import Any, Generic, TypeVar
 
 import pinocchio as pin
 
@@ -45,30 +45,129 @@ class RobotContext:
         return self._visual_data
 
 
-class KernelCache(dict):
-    """Derived evaluators of one robot, shared by the threads of a process (a ``dict``).
+@dataclass(frozen=True)
+class CacheKey(Generic[T]):
+    """A key of a :class:`KernelCache` entry whose value has type ``T``.
 
-    :meth:`get_or_build` builds an entry once under a lock; the cache is dropped when the robot
-    is pickled.
+    Made by a :class:`CacheSlot` (``SLOT(frame_id, backend)``); two keys are equal when their
+    slot and parts are.
+    """
+
+    slot: str
+    parts: tuple[Hashable, ...] = ()
+
+
+class CacheSlot(Generic[T]):
+    """One kind of derived evaluator kept per robot, owned by one module.
+
+    A module declares its slots once, with the type of their values, and every read and write
+    goes through keys made by them, so that a type checker knows what an entry holds and no two
+    modules can collide on a key::
+
+        MIRROR: CacheSlot[SymbolicModel] = CacheSlot("symbolic.mirror")
+        mirror = robot.cache.get_or_build(MIRROR(frame), lambda: build(robot, frame))
+
+    Raises:
+        ValueError: a second slot of the same name (a programming error, at import time).
+    """
+
+    _names: set[str] = set()
+    _names_lock = threading.Lock()
+
+    def __init__(self, name: str) -> None:
+        with CacheSlot._names_lock:
+            if name in CacheSlot._names:
+                raise ValueError(f"cache slot {name!r} is declared twice")
+            CacheSlot._names.add(name)
+        self.name = name
+
+    def __call__(self, *parts: Hashable) -> CacheKey[T]:
+        return CacheKey(self.name, parts)
+
+    def __repr__(self) -> str:
+        return f"CacheSlot({self.name!r})"
+
+
+class KernelCache:
+    """Derived evaluators of one robot, shared by the threads of a process.
+
+    Entries are compiled kernels, symbolic mirrors, solver structures: pure functions of the
+    model, built on first use (:meth:`get_or_build`, once, under a lock) and dropped when the
+    robot is pickled (they hold closures and C handles). Keys come from :class:`CacheSlot`.
     """
 
     def __init__(self) -> None:
-        super().__init__()
+        self._entries: dict[CacheKey[Any], Any] = {}
         self._lock = threading.RLock()
 
-    def get_or_build(self, key: Hashable, build: Callable[[], T]) -> T:
+    def get_or_build(self, key: CacheKey[T], build: Callable[[], T]) -> T:
         """The entry for ``key``, built by ``build()`` the first time."""
         try:
-            return self[key]
+            return self._entries[key]  # type: ignore[no-any-return]
         except KeyError:
             pass
         with self._lock:
-            if key not in self:
-                self[key] = build()
-            return self[key]
+            if key not in self._entries:
+                self._entries[key] = build()
+            return self._entries[key]  # type: ignore[no-any-return]
+
+    def get(self, key: CacheKey[T]) -> T | None:
+        """The entry for ``key``, or ``None``."""
+        return self._entries.get(key)
+
+    def put(self, key: CacheKey[T], value: T) -> None:
+        """Set the entry for ``key`` (replacing one that is there)."""
+        with self._lock:
+            self._entries[key] = value
+
+    def discard(self, key: CacheKey[Any]) -> None:
+        """Drop the entry for ``key`` if there is one."""
+        with self._lock:
+            self._entries.pop(key, None)
+
+    def clear(self, slot: CacheSlot[Any] | None = None) -> None:
+        """Drop every entry (of one slot only, when given)."""
+        with self._lock:
+            if slot is None:
+                self._entries.clear()
+            else:
+                for key in [k for k in self._entries if k.slot == slot.name]:
+                    del self._entries[key]
+
+    def __contains__(self, key: object) -> bool:
+        return key in self._entries
+
+    def __len__(self) -> int:
+        return len(self._entries)
+
+    def slots(self) -> dict[str, int]:
+        """How many entries each slot holds (for inspection and tests)."""
+        counts: dict[str, int] = {}
+        for key in list(self._entries):
+            counts[key.slot] = counts.get(key.slot, 0) + 1
+        return counts
 
     def __reduce__(self) -> Any:  # never pickled with its contents (closures, C handles)
         return (KernelCache, ())
+
+    # TEMPORARY dict-style access while modules move to slots; removed after the conversion.
+    def __getitem__(self, key: Any) -> Any:
+        return self._entries[key]
+
+    def __setitem__(self, key: Any, value: Any) -> None:
+        with self._lock:
+            self._entries[key] = value
+
+    def pop(self, key: Any, *default: Any) -> Any:
+        with self._lock:
+            return self._entries.pop(key, *default)
+
+    def values(self) -> list[Any]:
+        return list(self._entries.values())
+
+    def setdefault(self, key: Any, value: Any) -> Any:
+        with self._lock:
+            return self._entries.setdefault(key, value)
 
 
 class ContextStore:
@@ -90,4 +189,4 @@ class ContextStore:
         return (ContextStore, ())
 
 
-__all__ = ["ContextStore", "KernelCache", "RobotContext"]
+__all__ = ["CacheKey", "CacheSlot", "ContextStore", "KernelCache", "RobotContext"]

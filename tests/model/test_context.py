@@ -112,3 +112,52 @@ def test_threads_sharing_a_robot_agree_with_one_thread(puma):
     for t in threads:
         t.join()
     assert mismatches == []
+
+
+def test_kernel_cache_builds_each_entry_once_under_threads():
+    from manip.model.context import CacheSlot, KernelCache
+
+    slot: CacheSlot[list[int]] = CacheSlot("tests.context.once")
+    cache = KernelCache()
+    builds = []
+    barrier = threading.Barrier(8)
+
+    def build() -> list[int]:
+        builds.append(1)
+        return [len(builds)]
+
+    def worker(out: list) -> None:
+        barrier.wait()
+        out.append(cache.get_or_build(slot(3, "aligned"), build))
+
+    results: list = []
+    threads = [threading.Thread(target=worker, args=(results,)) for _ in range(8)]
+    for th in threads:
+        th.start()
+    for th in threads:
+        th.join()
+    assert len(builds) == 1
+    assert all(r is results[0] for r in results)
+    assert slot(3, "aligned") in cache and slot(4, "aligned") not in cache
+    assert cache.get(slot(4, "aligned")) is None
+    assert cache.slots() == {"tests.context.once": 1}
+
+
+def test_kernel_cache_slots_are_unique_and_cleared_by_slot():
+    from manip.model.context import CacheSlot, KernelCache
+
+    a: CacheSlot[int] = CacheSlot("tests.context.a")
+    b: CacheSlot[int] = CacheSlot("tests.context.b")
+    with pytest.raises(ValueError, match="declared twice"):
+        CacheSlot("tests.context.a")
+    cache = KernelCache()
+    cache.put(a(1), 10)
+    cache.put(a(2), 20)
+    cache.put(b(1), 30)
+    assert a(1) != b(1)  # same parts, other slot: another entry
+    assert cache.get(a(1)) == 10 and cache.get(b(1)) == 30
+    cache.clear(a)
+    assert cache.slots() == {"tests.context.b": 1}
+    cache.discard(b(1))
+    assert len(cache) == 0
+    assert len(pickle.loads(pickle.dumps(cache))) == 0
