@@ -23,6 +23,8 @@ from scipy.optimize import brentq
 
 import manip
 from manip.description import catalog
+from manip.io import write_png
+from manip.render.figures import singularity_map_figure
 from manip.singularity import (
     analyse,
     distribution,
@@ -89,8 +91,8 @@ def main(out: Path) -> None:
         start = time.perf_counter()
         smap = singularity_map(robot, joints, resolution=400, q_fixed=qn)
         elapsed = time.perf_counter() - start
-        smap.save_png(out / f"{name}.png")
-        smap.save_json(out / f"{name}.json")
+        write_png(singularity_map_figure(smap), out / f"{name}.png", force=True)
+        smap.save_json(out / f"{name}.json", force=True)
         ic = smap.values["inverse_condition"]
         print(
             f"   {smap.joint_names[0]} × {smap.joint_names[1]}: 400 × 400 in {elapsed:.2f} s, "

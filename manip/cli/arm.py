@@ -23,12 +23,12 @@ from manip.cli.common import (
     to_json,
 )
 from manip.errors import InvalidInput
-from manip.safety import describe_path, read_text, write_text, write_with
+from manip.safety import describe_path, read_text, write_text
 
 
 def cmd_robots(args: argparse.Namespace) -> int:
     from manip.description import catalog
-    from manip.model.robot import ERD_SETTINGS
+    from manip.model.load import ERD_SETTINGS
 
     rows: list[dict[str, Any]] = []
     for name in catalog.ARMS:
@@ -268,9 +268,12 @@ def cmd_singularity_map(args: argparse.Namespace) -> int:
         frame=args.frame,
     )
     if suffix == ".png":
-        write_with(out, lambda path: smap.save_png(path, measure=args.measure), force=args.force)
+        from manip.io import write_png
+        from manip.render.figures import singularity_map_figure
+
+        write_png(singularity_map_figure(smap, args.measure), out, force=args.force)
     else:
-        write_with(out, smap.save_json, force=args.force)
+        smap.save_json(out, force=args.force)
     if smap.everywhere_singular:
         found = "singular everywhere on this map (the fixed joints lock a singularity; try --fix)"
     elif "det" in smap.values:

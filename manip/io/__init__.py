@@ -1,4 +1,4 @@
-"""Results written to files: trajectories as JSON, CSV or PNG.
+"""Results written to files: trajectories as JSON, CSV or PNG, and figures as PNG.
 
 Every writer here is atomic and exclusive (:mod:`manip.safety.output`): a file appears whole or
 not at all, and an existing file is replaced only with ``force=True``.
@@ -7,6 +7,7 @@ not at all, and an existing file is replaced only with ``force=True``.
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 from manip.errors import InvalidInput
 from manip.render.figures import png_bytes, trajectory_figure
@@ -14,7 +15,22 @@ from manip.safety import require_memory
 from manip.safety.output import write_bytes, write_text
 from manip.trajectory.record import OUTPUT_FORMATS, PNG_POINT_BYTES, TrajectoryRecord
 
-__all__ = ["OUTPUT_FORMATS", "write_trajectory"]
+__all__ = ["OUTPUT_FORMATS", "write_png", "write_trajectory"]
+
+
+def write_png(figure: Any, path: str | Path, *, dpi: int = 110, force: bool = False) -> Path:
+    """Write a matplotlib figure (e.g. of :mod:`manip.render.figures`) as PNG and close it.
+
+    Args:
+        figure: The figure.
+        path: The output file.
+        dpi: Resolution [dots per inch].
+        force: Replace an existing file (it is refused otherwise).
+
+    Raises:
+        OutputExists: the file exists and ``force`` is false.
+    """
+    return write_bytes(path, png_bytes(figure, dpi=dpi), force=force)
 
 
 def write_trajectory(record: TrajectoryRecord, path: str | Path, *, force: bool = False) -> Path:
