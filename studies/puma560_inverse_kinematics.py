@@ -25,7 +25,7 @@ import manip
 from manip import ik
 from manip.ik.analytic import analytic_solutions
 from manip.kinematics import fk, fk_batch
-from manip.render.figures import _pyplot
+from manip.render.figures import pyplot
 from manip.spatial import rot_x, transform
 
 
@@ -82,7 +82,7 @@ def main(out: Path) -> None:
             Tk = down.copy()
             Tk[:3, 3] = (x, 0.15005, z)
             counts[i, j] = len(analytic_solutions(robot, Tk, within_limits=True))
-    plt = _pyplot()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(6.2, 5.2), layout="constrained")
     mesh = ax.imshow(
         counts,

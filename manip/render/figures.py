@@ -19,7 +19,8 @@ LABELS = {
 }
 
 
-def _pyplot() -> Any:
+def pyplot() -> Any:
+    """matplotlib's pyplot on the Agg backend (no display), imported on first use."""
     import matplotlib
 
     matplotlib.use("Agg", force=False)
@@ -35,7 +36,7 @@ def png_bytes(fig: Any, dpi: int = 100) -> bytes:
     """
     import io
 
-    plt = _pyplot()
+    plt = pyplot()
     buffer = io.BytesIO()
     fig.savefig(buffer, format="png", dpi=dpi, metadata={"Software": None})
     plt.close(fig)
@@ -57,7 +58,7 @@ def singularity_map_figure(smap: SingularityMap, measure: str = "inverse_conditi
 
     if measure not in smap.values:
         raise InvalidInput(f"unknown measure {measure!r} (valid: {', '.join(smap.values)})")
-    plt = _pyplot()
+    plt = pyplot()
     deg = 180.0 / np.pi
     fig, ax = plt.subplots(figsize=(6.4, 5.2), layout="constrained")
     x, y = smap.x * deg, smap.y * deg
@@ -145,7 +146,7 @@ def workspace_section_figure(
     Returns:
         The matplotlib Figure.
     """
-    plt = _pyplot()
+    plt = pyplot()
     image, extent = result.cross_section(axis, value, quantity)
     if ax is None:
         fig, ax = plt.subplots(figsize=(6.0, 5.0), layout="constrained")
@@ -179,7 +180,7 @@ def workspace_sections_figure(
     point: tuple[float, float, float] = (0.0, 0.0, 0.0),
 ) -> Any:
     """Three orthogonal cross-sections through ``point`` [m] (one image for planar arms)."""
-    plt = _pyplot()
+    plt = pyplot()
     if result.planar:
         return workspace_section_figure(result, "z", 0.0, quantity)
     fig, axes = plt.subplots(1, 3, figsize=(14.0, 4.6), layout="constrained")
@@ -190,7 +191,7 @@ def workspace_sections_figure(
 
 def workspace_points_figure(result: WorkspaceResult, *, max_points: int = 50_000) -> Any:
     """The kept positions projected on the XY, XZ and YZ planes, coloured by manipulability."""
-    plt = _pyplot()
+    plt = pyplot()
     pts = result.points[:max_points]
     colour = None
     if result.point_manipulability is not None:
@@ -213,7 +214,7 @@ def workspace_points_figure(result: WorkspaceResult, *, max_points: int = 50_000
 
 def manipulability_histogram_figure(results: WorkspaceResult | list[WorkspaceResult]) -> Any:
     """Manipulability histograms (fraction of the kept samples per bin), one line per result."""
-    plt = _pyplot()
+    plt = pyplot()
     items = results if isinstance(results, list) else [results]
     fig, ax = plt.subplots(figsize=(6.4, 4.2), layout="constrained")
     for res in items:
@@ -232,7 +233,7 @@ def manipulability_histogram_figure(results: WorkspaceResult | list[WorkspaceRes
 
 def workspace_convergence_figure(results: WorkspaceResult | list[WorkspaceResult]) -> Any:
     """Volume (area) estimates against the sample count and against the resolution."""
-    plt = _pyplot()
+    plt = pyplot()
     items = results if isinstance(results, list) else [results]
     fig, (left, right) = plt.subplots(1, 2, figsize=(11.0, 4.2), layout="constrained")
     for res in items:
@@ -282,7 +283,7 @@ def workspace_profiles_figure(
         vmin: Lower end of the colour scale (``None``: from the data).
         vmax: Upper end.
     """
-    plt = _pyplot()
+    plt = pyplot()
     fig, axes = plt.subplots(
         1, len(images), figsize=(4.6 * len(images), 4.6), layout="constrained", squeeze=False
     )
@@ -318,7 +319,7 @@ def best_of_figure(
 ) -> Any:
     """A categorical map: which of ``names`` wins in each cell (``best[j, i]`` an index into
     ``names``, −1 where none reaches)."""
-    plt = _pyplot()
+    plt = pyplot()
     from matplotlib.colors import ListedColormap
     from matplotlib.patches import Patch
 
@@ -358,7 +359,7 @@ def gravity_map_figure(gmap: Any, joints: list[int] | None = None) -> Any:
     Returns:
         The matplotlib Figure (close it after saving).
     """
-    plt = _pyplot()
+    plt = pyplot()
     deg = 180.0 / np.pi
     torque = np.asarray(gmap.torque)
     if joints is None:
@@ -403,7 +404,7 @@ def trajectory_figure(record: TrajectoryRecord, *, title: str | None = None) -> 
     """
     from manip.trajectory.record import QUANTITIES
 
-    plt = _pyplot()
+    plt = pyplot()
     dof = record.q.shape[1]
     fig, axes = plt.subplots(
         dof,
