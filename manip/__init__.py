@@ -11,7 +11,7 @@ analysis takes::
 
 from __future__ import annotations
 
-__version__ = "0.1.0"
+from manip.version import __version__
 
 import importlib
 from typing import TYPE_CHECKING, Any

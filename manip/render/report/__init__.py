@@ -194,7 +194,7 @@ def build_report(robot: Robot, options: ReportOptions | None = None) -> Report:
     Returns:
         The :class:`Report` (write it with :func:`write_report`).
     """
-    from manip import __version__
+    from manip.version import __version__
     from manip.kinematics import fk
     from manip.render import figures as plots
     from manip.singularity import analyse, default_task, distribution, nearest_singularity
