@@ -73,6 +73,7 @@ from manip.codegen.errors import (
     backend_error,
 )
 from manip.codegen.graph import SNAP
+from manip.codegen.jacobian_references import check_reference
 from manip.codegen.numpy_program import CHUNK as _NUMPY_CHUNK
 from manip.codegen.numpy_program import NumpyProgram
 from manip.codegen.reference import (
@@ -414,23 +415,6 @@ def jacobian_batch(
 #: ``"aligned"`` (LOCAL_WORLD_ALIGNED), ``"world"`` (WORLD), ``"local"`` (LOCAL).
 REFERENCES = ("aligned", "world", "local")
 
-_PIN_REFERENCES = {
-    pin.ReferenceFrame.LOCAL_WORLD_ALIGNED: "aligned",
-    pin.ReferenceFrame.WORLD: "world",
-    pin.ReferenceFrame.LOCAL: "local",
-}
-
-
-def _check_reference(reference: Any) -> str:
-    if isinstance(reference, pin.ReferenceFrame):
-        return _PIN_REFERENCES[reference]
-    if isinstance(reference, str) and reference in REFERENCES:
-        return reference
-    raise InvalidInput(
-        f"unknown Jacobian reference {reference!r} (valid: {', '.join(REFERENCES)}, "
-        "or a pinocchio.ReferenceFrame)"
-    )
-
 
 def express_jacobian(T: FloatArray, J: FloatArray, reference: str) -> FloatArray:
     """Re-express LOCAL_WORLD_ALIGNED frame Jacobians in another reference frame.
@@ -451,7 +435,7 @@ def express_jacobian(T: FloatArray, J: FloatArray, reference: str) -> FloatArray
     Raises:
         InvalidInput: unknown reference or mismatched shapes.
     """
-    reference = _check_reference(reference)
+    reference = check_reference(reference)
     T, J = np.asarray(T, dtype=np.float64), np.asarray(J, dtype=np.float64)
     if T.ndim != 3 or T.shape[1:] != (4, 4) or J.ndim != 3 or J.shape[:2] != (T.shape[0], 6):
         raise InvalidInput(f"T must be (N, 4, 4) and J (N, 6, nv); got {T.shape} and {J.shape}")
@@ -509,7 +493,7 @@ def frame_jacobian_batch(
         CompilerNotFound: ``backend="compiled"`` and no C compiler.
         CompilationFailed: ``backend="compiled"`` and the generated code does not build.
     """
-    reference = _check_reference(reference)
+    reference = check_reference(reference)
     T, J = jacobian_batch(model, frame_id, Q, cache=cache, backend=backend)
     return T, express_jacobian(T, J, reference)
 
