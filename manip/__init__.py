@@ -11,8 +11,6 @@ analysis takes::
 
 from __future__ import annotations
 
-from manip.version import __version__
-
 import importlib
 from typing import TYPE_CHECKING, Any
 
@@ -27,6 +25,7 @@ from manip.errors import (
     SpecFileError,
     URDFError,
 )
+from manip.version import __version__
 
 # The heavy parts (Pinocchio, coal, CasADi, yourdfpy/trimesh) load on first use, so that
 # ``import manip`` and the command line start fast and an early Ctrl-C is a clean interrupt.

@@ -23,14 +23,12 @@ times, time-scaled, concatenated and checked against :class:`Limits`.
 
 from manip.trajectory.base import (
     DERIVATIVES,
-    LimitCheck,
-    Limits,
     PiecewisePolynomial,
     TimeParameterized,
     Trajectory,
     TrajectorySample,
 )
-from manip.trajectory.blends import lspb, lspb_via
+from manip.trajectory.blends import lspb_via
 from manip.trajectory.cartesian import (
     PROBLEM_KINDS,
     CartesianPathError,
@@ -42,6 +40,7 @@ from manip.trajectory.cartesian import (
     path_timing,
 )
 from manip.trajectory.generators import GENERATOR_METHODS, joint_trajectory
+from manip.trajectory.limits import LimitCheck, Limits
 from manip.trajectory.optimize import OBJECTIVES, SplineOptimization, optimize_spline
 from manip.trajectory.paths import ArcPath, CartesianPath, LinePath, ViaPosePath
 from manip.trajectory.polynomial import cubic, cubic_via, min_jerk, quintic, quintic_via
@@ -58,6 +57,7 @@ from manip.trajectory.timing import (
     time_optimal,
     time_optimal_through,
 )
+from manip.trajectory.trapezoidal import lspb
 
 __all__ = [
     "DERIVATIVES",

@@ -2,8 +2,7 @@
 
 A :class:`Trajectory` maps time ``t ∈ [0, duration]`` [s] to joint values ``q(t)`` (one value per
 degree of freedom, [rad] or [m]; :meth:`manip.model.robot.Robot.q_from_joint_values` turns them
-into a
-Pinocchio configuration) and their derivatives: velocity ``q̇``, acceleration ``q̈`` and jerk
+into a Pinocchio configuration) and their derivatives: velocity ``q̇``, acceleration ``q̈`` and jerk
 ``q⃛``. Every joint starts at ``t = 0`` and ends at ``t = duration`` (synchronised). Outside
 ``[0, duration]`` the arm holds: ``q`` stays at its end value and the derivatives are zero.
 
@@ -18,16 +17,17 @@ Implementations:
 * ``time_scaled`` and ``then`` of any other trajectory return small exact wrappers.
 
 :meth:`Trajectory.check_limits` samples densely (plus the segment boundaries) and compares with
-:class:`Limits` (position, velocity, acceleration, jerk and, through :mod:`manip.dynamics`, effort).
+:class:`~manip.trajectory.limits.Limits` (position, velocity, acceleration, jerk and, through
+:mod:`manip.dynamics`, effort): the limits and the comparison are :mod:`manip.trajectory.limits`.
+Hermite segments come from :mod:`manip.trajectory.hermite`.
 """
 
 from __future__ import annotations
 
 import math
-import sys
 from abc import ABC, abstractmethod
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -38,6 +38,9 @@ from manip.errors import InvalidInput
 from manip.safety import quote, require_count, require_memory
 from manip.safety.budget import format_count
 from manip.spatial import FloatArray
+from manip.trajectory.arguments import as_times, finite_count, positive, positive_duration
+from manip.trajectory.hermite import cubic_hermite, quintic_hermite
+from manip.trajectory.limits import LimitCheck, Limits
 from manip.validate import fits, integer, real_array
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -57,27 +60,8 @@ __all__ = [
 #: Names of the quantities a trajectory gives, by derivative order.
 DERIVATIVES = ("q", "qd", "qdd", "jerk")
 
-#: Relative slack of the limit checks (a limit met to rounding is met).
-LIMIT_SLACK = 1e-9
-
 #: Samples of :meth:`Trajectory.times` when neither ``dt`` nor ``n`` is given.
 DEFAULT_TIMES = 201
-
-
-def finite_count(x: float) -> float:
-    """``x``, or the largest float for an overflowed (infinite) count, so that an absurd request
-    is still a number the limits refuse."""
-    return x if math.isfinite(x) else sys.float_info.max
-
-
-def as_times(t: ArrayLike, what: str = "t") -> FloatArray:
-    """Times as a 1-D float array, checked real and finite [s]."""
-    t = np.atleast_1d(real_array(t, what, finite=False))
-    if t.ndim != 1:
-        raise InvalidInput(f"{what} must be a scalar or a 1-D array of times, got shape {t.shape}")
-    if not np.all(np.isfinite(t)):
-        raise InvalidInput(f"{what} contains NaN or inf")
-    return t
 
 
 @dataclass(frozen=True)
@@ -339,63 +323,7 @@ class Trajectory(ABC):
         self.check_sampling(count, max(self.sample_bytes(count), 8.0 * count * (4 + 11 * self.dof)))
         t = np.union1d(self.times(n=samples), self.breakpoints())
         s = self.sample(t)
-        ratios: dict[str, FloatArray] = {}
-        worst_time: dict[str, float] = {}
-        checks = {
-            "velocity": (np.abs(s.qd), limits.velocity),
-            "acceleration": (np.abs(s.qdd), limits.acceleration),
-            "jerk": (np.abs(s.jerk), limits.jerk),
-        }
-        if np.any(np.isfinite(limits.effort)) and robot is not None:
-            from manip import dynamics
-
-            tau = dynamics.inverse_dynamics(robot, s.q, s.qd, s.qdd, payload=payload)
-            checks["effort"] = (np.abs(tau), limits.effort)
-        # position: how far outside [lower, upper], relative to the range (0 inside)
-        span = np.where(np.isfinite(limits.upper - limits.lower), limits.upper - limits.lower, 1.0)
-        span = np.where(span > 0, span, 1.0)
-        over = np.maximum(s.q - limits.upper, limits.lower - s.q)
-        position_excess = np.where(np.isfinite(over), over, -np.inf)
-        position_ratio = 1.0 + np.max(position_excess, axis=0) / span
-        ratios["position"] = np.where(np.isfinite(position_ratio), position_ratio, 0.0)
-        worst_time["position"] = float(t[np.argmax(np.max(position_excess, axis=1))])
-        for name, (values, limit) in checks.items():
-            finite = np.isfinite(limit) & (limit > 0)
-            ratio = np.zeros_like(values)
-            ratio[:, finite] = values[:, finite] / limit[finite]
-            ratios[name] = ratio.max(axis=0)
-            worst_time[name] = float(t[np.argmax(ratio.max(axis=1))])
-        return LimitCheck(ratios=ratios, worst_time=worst_time, samples=int(t.size))
-
-
-#: Shortest and longest durations accepted [s]: outside, a polynomial's coefficients
-#: (``Δq / T⁵``) and the timing laws' ``L / T²`` overflow or underflow.
-MIN_DURATION = 1e-9
-MAX_DURATION = 1e15
-
-
-def positive_duration(value: Any, what: str = "duration") -> float:
-    """A duration [s] in [:data:`MIN_DURATION`, :data:`MAX_DURATION`], or a one-line error
-    naming ``what``."""
-    T = positive(value, what)
-    if not MIN_DURATION <= T <= MAX_DURATION:
-        raise InvalidInput(
-            f"{what} must lie in [{MIN_DURATION:g}, {MAX_DURATION:g}] s, got {quote(value)}"
-        )
-    return T
-
-
-def positive(value: Any, what: str) -> float:
-    """A positive finite number (a duration [s], a factor), or a one-line error naming ``what``."""
-    if isinstance(value, (bool, np.bool_, str, bytes, complex, np.complexfloating)):
-        raise InvalidInput(f"{what} must be a number, got {quote(value)}")
-    try:
-        x = float(value)
-    except (TypeError, ValueError, OverflowError):
-        raise InvalidInput(f"{what} must be a number, got {quote(value)}") from None
-    if not (math.isfinite(x) and x > 0):
-        raise InvalidInput(f"{what} must be positive and finite, got {quote(value)}")
-    return x
+        return limits.check_samples(t, s.q, s.qd, s.qdd, s.jerk, robot=robot, payload=payload)
 
 
 def _check_joins(parts: Sequence[Trajectory], tol: float) -> None:
@@ -408,172 +336,6 @@ def _check_joins(parts: Sequence[Trajectory], tol: float) -> None:
                 f"trajectories do not meet: the next one starts {gap:.3g} from where the "
                 f"previous one ends (tolerance {tol:g})"
             )
-
-
-# ---------------------------------------------------------------------- limits
-@dataclass(frozen=True)
-class Limits:
-    """Joint limits of a motion; ``inf`` (or ``±inf`` for positions) means none.
-
-    Attributes:
-        lower: Lower position limits (dof,) [rad] / [m].
-        upper: Upper position limits (dof,).
-        velocity: Speed limits (dof,) [rad/s] / [m/s].
-        acceleration: Acceleration limits (dof,) [rad/s²] / [m/s²].
-        jerk: Jerk limits (dof,) [rad/s³] / [m/s³].
-        effort: Torque / force limits (dof,) [N·m] / [N].
-    """
-
-    lower: FloatArray
-    upper: FloatArray
-    velocity: FloatArray
-    acceleration: FloatArray
-    jerk: FloatArray
-    effort: FloatArray
-
-    def __post_init__(self) -> None:
-        n = np.size(self.lower)
-        for name in ("lower", "upper", "velocity", "acceleration", "jerk", "effort"):
-            value = real_array(getattr(self, name), f"{name} limits", finite=False).reshape(-1)
-            if value.size != n:
-                raise InvalidInput(f"{name} limits have {value.size} values, expected {n}")
-            if np.any(np.isnan(value)):
-                raise InvalidInput(f"{name} limits contain NaN")
-            if name not in ("lower", "upper") and np.any(value <= 0):
-                raise InvalidInput(f"{name} limits must be positive (inf for none)")
-            object.__setattr__(self, name, value)
-        if np.any(self.lower > self.upper):
-            raise InvalidInput("a lower position limit is above its upper limit")
-
-    @property
-    def dof(self) -> int:
-        """Number of joints."""
-        return int(self.lower.size)
-
-    @classmethod
-    def unlimited(cls, dof: int) -> Limits:
-        """No limits at all for ``dof`` joints."""
-        inf = np.full(dof, np.inf)
-        return cls(-inf, inf, inf, inf, inf, inf)
-
-    @classmethod
-    def from_robot(
-        cls,
-        robot: Robot,
-        *,
-        velocity: ArrayLike | float | None = None,
-        acceleration: ArrayLike | float | None = None,
-        jerk: ArrayLike | float | None = None,
-        effort: ArrayLike | float | None = None,
-    ) -> Limits:
-        """The robot's limits, with any quantity overridden (a scalar applies to every joint).
-
-        Position limits, speed limits and effort limits come from the model (the URDF's
-        ``<limit>``); a URDF has no acceleration or jerk limits, so they are unlimited unless
-        given. A zero speed or effort in the URDF (meaning "not given") counts as unlimited.
-        The position limits of continuous joints are ``±inf``.
-        """
-        dof = robot.nv
-        lower = np.full(dof, -np.inf)
-        upper = np.full(dof, np.inf)
-        model = robot.model
-        for joint in list(model.joints)[1:]:
-            if joint.nq == joint.nv:
-                iq, iv = joint.idx_q, joint.idx_v
-                lower[iv : iv + joint.nv] = model.lowerPositionLimit[iq : iq + joint.nq]
-                upper[iv : iv + joint.nv] = model.upperPositionLimit[iq : iq + joint.nq]
-        model_velocity = np.array(model.velocityLimit, dtype=float)
-        model_effort = np.array(model.effortLimit, dtype=float)
-
-        def pick(given: Any, default: FloatArray, what: str) -> FloatArray:
-            if given is None:
-                return np.where(default > 0, default, np.inf)
-            value = real_array(given, f"{what} limits", finite=False)
-            if value.size not in (1, dof) or value.ndim > 1:
-                raise InvalidInput(
-                    f"{what} limits must be one value or {dof} (one per joint), got {value.size}"
-                )
-            value = np.broadcast_to(value.reshape(-1), (dof,)).copy()
-            if np.any(~(value > 0)):
-                raise InvalidInput(f"{what} limits must be positive, got {quote(given)}")
-            return value
-
-        inf = np.full(dof, np.inf)
-        return cls(
-            lower=lower,
-            upper=upper,
-            velocity=pick(velocity, model_velocity, "velocity"),
-            acceleration=pick(acceleration, inf, "acceleration"),
-            jerk=pick(jerk, inf, "jerk"),
-            effort=pick(effort, model_effort, "effort"),
-        )
-
-    def to_dict(self) -> dict[str, list[float | None]]:
-        """Plain lists with ``None`` for no limit."""
-        return {
-            name: [float(x) if np.isfinite(x) else None for x in getattr(self, name)]
-            for name in ("lower", "upper", "velocity", "acceleration", "jerk", "effort")
-        }
-
-
-@dataclass(frozen=True)
-class LimitCheck:
-    """How close a trajectory comes to its limits.
-
-    Attributes:
-        ratios: Per quantity (``position``, ``velocity``, ``acceleration``, ``jerk`` and, when
-            checked, ``effort``), the worst ``|value| / limit`` per joint (position: 1 at the
-            limit, below 1 inside; a joint without the limit reports 0).
-        worst_time: Per quantity, the time of the worst sample [s].
-        samples: Number of times checked.
-    """
-
-    ratios: dict[str, FloatArray]
-    worst_time: dict[str, float]
-    samples: int
-    slack: float = field(default=LIMIT_SLACK)
-
-    @property
-    def ok(self) -> bool:
-        """Every limit met (to the relative slack)."""
-        return not self.violations()
-
-    def violations(self) -> list[str]:
-        """One line per violated quantity: joint, worst ratio and time."""
-        lines = []
-        for name, ratio in self.ratios.items():
-            bad = np.flatnonzero(ratio > 1.0 + self.slack)
-            if bad.size:
-                j = int(bad[np.argmax(ratio[bad])])
-                lines.append(
-                    f"{name} limit exceeded on joint {j + 1} by ×{ratio[j]:.4g} "
-                    f"at t = {self.worst_time[name]:.4g} s"
-                )
-        return lines
-
-    def scale_to_fit(self) -> float:
-        """The time-scale factor (≥ 1) that brings velocity, acceleration and jerk in limits.
-
-        Slowing down by ``k`` divides velocities by ``k``, accelerations by ``k²`` and jerks by
-        ``k³``; effort does not scale that simply (gravity does not slow down) and is not
-        included. Position limits cannot be met by time scaling.
-        """
-        k = 1.0
-        for name, power in (("velocity", 1), ("acceleration", 2), ("jerk", 3)):
-            worst = float(np.max(self.ratios[name], initial=0.0))
-            if worst > 1.0:
-                k = max(k, worst ** (1.0 / power))
-        return k
-
-    def to_dict(self) -> dict[str, Any]:
-        """Plain values, ready for JSON."""
-        return {
-            "ok": self.ok,
-            "ratios": {k: [float(x) for x in v] for k, v in self.ratios.items()},
-            "worst_time": dict(self.worst_time),
-            "violations": self.violations(),
-            "samples": self.samples,
-        }
 
 
 # ---------------------------------------------------------------------- implementations
@@ -649,21 +411,12 @@ class PiecewisePolynomial(Trajectory):
         h = np.diff(t)[:, None]
         q0, q1, v0, v1 = q[:-1], q[1:], qd[:-1], qd[1:]
         if qdd is None:
-            # q0 + v0 τ + c2 τ² + c3 τ³
-            dq = q1 - q0
-            c2 = (3 * dq - (2 * v0 + v1) * h) / h**2
-            c3 = (-2 * dq + (v0 + v1) * h) / h**3
-            c = np.stack([c3, c2, v0, q0])
+            c = cubic_hermite(h, q0, q1, v0, v1)
         else:
             qdd = np.atleast_2d(real_array(qdd, "qdd"))
             if qdd.shape != q.shape:
                 raise InvalidInput(f"qdd has shape {qdd.shape}, expected {q.shape}")
-            a0, a1 = qdd[:-1], qdd[1:]
-            dq = q1 - q0
-            c3 = (20 * dq - (8 * v1 + 12 * v0) * h - (3 * a0 - a1) * h**2) / (2 * h**3)
-            c4 = (-30 * dq + (14 * v1 + 16 * v0) * h + (3 * a0 - 2 * a1) * h**2) / (2 * h**4)
-            c5 = (12 * dq - 6 * (v1 + v0) * h - (a0 - a1) * h**2) / (2 * h**5)
-            c = np.stack([c5, c4, c3, a0 / 2, v0, q0])
+            c = quintic_hermite(h, q0, q1, v0, v1, qdd[:-1], qdd[1:])
         return cls(t - t[0], c, method)
 
     @property

@@ -36,10 +36,12 @@ from numpy.typing import ArrayLike
 
 from manip.errors import InvalidInput
 from manip.safety import quote
-from manip.trajectory.base import PiecewisePolynomial, positive_duration
-from manip.trajectory.blends import lspb, lspb_via
+from manip.trajectory.arguments import positive_duration
+from manip.trajectory.base import PiecewisePolynomial
+from manip.trajectory.blends import lspb_via
 from manip.trajectory.polynomial import cubic_via, quintic_via, waypoint_array
 from manip.trajectory.splines import bspline, cubic_spline, min_jerk_via, timed
+from manip.trajectory.trapezoidal import lspb
 from manip.validate import real_array
 
 __all__ = ["GENERATOR_METHODS", "joint_trajectory"]

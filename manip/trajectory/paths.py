@@ -27,13 +27,14 @@ Paths:
 A path is a list of pieces (a line or arc of the origin, a rotation law); their junctions are
 :meth:`CartesianPath.breakpoints`, where ``x''`` may jump (line to arc), ``x`` and ``x'`` never
 do. :meth:`CartesianPath.distance` is the distance of points from the origin's path (the
-cross-track error), closed form per piece.
+cross-track error), closed form per piece. The origin curves are :mod:`manip.trajectory.curves`,
+the rotation laws and helpers :mod:`manip.trajectory.orientation` (its helpers re-exported here).
 """
 
 from __future__ import annotations
 
 import math
-from abc import ABC, abstractmethod
+from abc import ABC
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -43,6 +44,16 @@ from numpy.typing import ArrayLike
 from manip.errors import InvalidInput
 from manip.safety import quote
 from manip.spatial import FloatArray, check_transform
+from manip.trajectory.curves import Arc, Fixed, OriginCurve, Segment
+from manip.trajectory.orientation import (
+    BlendRotation,
+    Follow,
+    RotationLaw,
+    Slerp,
+    exp3_batch,
+    log3,
+    rotation_angles,
+)
 from manip.validate import choice, number, real_array
 
 __all__ = [
@@ -61,60 +72,6 @@ SAME_POSITION_TOL = 1e-12
 SAME_ROTATION_TOL = 1e-12
 #: A corner of a via-pose path turning by less than this [rad] is straight (no arc).
 STRAIGHT_TOL = 1e-9
-
-
-# ---------------------------------------------------------------------- rotation helpers
-def exp3_batch(w: ArrayLike) -> FloatArray:
-    """Rotation matrices ``exp([w]×)`` of rotation vectors ``w`` (N, 3) [rad] → (N, 3, 3).
-
-    Rodrigues' formula with ``sin θ / θ`` and ``(1 − cos θ) / θ² = ½ (sin(θ/2) / (θ/2))²``
-    written through ``numpy.sinc``, accurate to rounding at every angle (no branch at 0).
-    """
-    w = np.atleast_2d(real_array(w, "w (rotation vectors)"))
-    if w.ndim != 2 or w.shape[1] != 3:
-        raise InvalidInput(f"w must have shape (N, 3), got {w.shape}")
-    theta = np.linalg.norm(w, axis=1)
-    a = np.sinc(theta / np.pi)
-    b = 0.5 * np.sinc(theta / (2.0 * np.pi)) ** 2
-    K = _skew_batch(w)
-    KK = K @ K
-    return np.eye(3)[None] + a[:, None, None] * K + b[:, None, None] * KK
-
-
-def _skew_batch(w: FloatArray) -> FloatArray:
-    K = np.zeros((w.shape[0], 3, 3))
-    K[:, 0, 1], K[:, 0, 2] = -w[:, 2], w[:, 1]
-    K[:, 1, 0], K[:, 1, 2] = w[:, 2], -w[:, 0]
-    K[:, 2, 0], K[:, 2, 1] = -w[:, 1], w[:, 0]
-    return K
-
-
-def log3(R: ArrayLike) -> FloatArray:
-    """Rotation vector ``θ k`` of one rotation, ``θ ∈ [0, π]`` [rad] (``pin.log3``)."""
-    import pinocchio as pin
-
-    return np.array(pin.log3(real_array(R, "R", (3, 3))), dtype=float)
-
-
-def rotation_angles(Ra: ArrayLike, Rb: ArrayLike) -> FloatArray:
-    """Angles of ``Raᵀ Rb`` for stacks of rotations (N, 3, 3) [rad], accurate near 0 and π.
-
-    ``θ = atan2(‖w‖, tr − 1)`` with ``w`` the antisymmetric part (as :mod:`manip.ik.kernel`).
-    """
-    Ra, Rb = (_rotations(R, name) for R, name in ((Ra, "Ra"), (Rb, "Rb")))
-    if Ra.shape != Rb.shape and 1 not in (len(Ra), len(Rb)):
-        raise InvalidInput(f"Ra and Rb must hold as many rotations, got {Ra.shape}, {Rb.shape}")
-    E = np.swapaxes(Ra, 1, 2) @ Rb
-    w = np.stack([E[:, 2, 1] - E[:, 1, 2], E[:, 0, 2] - E[:, 2, 0], E[:, 1, 0] - E[:, 0, 1]], 1)
-    return np.arctan2(np.linalg.norm(w, axis=1), np.trace(E, axis1=1, axis2=2) - 1.0)
-
-
-def _rotations(R: ArrayLike, what: str) -> FloatArray:
-    """A stack of 3×3 matrices ``(N, 3, 3)`` from one or many."""
-    arr = real_array(R, what, finite=False)
-    if arr.size == 0 or arr.size % 9 or arr.shape[-2:] != (3, 3):
-        raise InvalidInput(f"{what} must be 3×3 rotation(s), got shape {arr.shape}")
-    return arr.reshape(-1, 3, 3)
 
 
 def _unit(v: ArrayLike, what: str) -> FloatArray:
@@ -138,198 +95,12 @@ def _pose(T: ArrayLike, what: str) -> FloatArray:
     return check_transform(real_array(T, what, finite=False), name=what).copy()
 
 
-# ---------------------------------------------------------------------- position parts
-class _Position(ABC):
-    """The origin's path over a local parameter ``u ∈ [0, length]``."""
-
-    length: float
-
-    @abstractmethod
-    def evaluate(self, u: FloatArray, order: int) -> FloatArray:
-        """Position (order 0) or its u-derivatives (1, 2), shape (N, 3)."""
-
-    @abstractmethod
-    def distance(self, points: FloatArray) -> FloatArray:
-        """Distance of points (N, 3) from this piece [m]."""
-
-
-@dataclass
-class _Segment(_Position):
-    p0: FloatArray
-    direction: FloatArray  # unit
-    length: float
-
-    def evaluate(self, u: FloatArray, order: int) -> FloatArray:
-        if order == 0:
-            return self.p0 + u[:, None] * self.direction
-        if order == 1:
-            return np.repeat(self.direction[None], u.size, 0)
-        return np.zeros((u.size, 3))
-
-    def distance(self, points: FloatArray) -> FloatArray:
-        d = points - self.p0
-        t = np.clip(d @ self.direction, 0.0, self.length)
-        return np.linalg.norm(d - t[:, None] * self.direction, axis=1)
-
-
-@dataclass
-class _Fixed(_Position):
-    p0: FloatArray
-    length: float  # the parameter range (an angle) while the origin stays put
-
-    def evaluate(self, u: FloatArray, order: int) -> FloatArray:
-        if order == 0:
-            return np.repeat(self.p0[None], u.size, 0)
-        return np.zeros((u.size, 3))
-
-    def distance(self, points: FloatArray) -> FloatArray:
-        return np.linalg.norm(points - self.p0, axis=1)
-
-
-@dataclass
-class _Arc(_Position):
-    centre: FloatArray
-    axis: FloatArray  # unit; the arc turns positively about it
-    radial: FloatArray  # start − centre, perpendicular to the axis
-    radius: float
-    angle: float  # (0, 2π]
-
-    @property
-    def length(self) -> float:  # type: ignore[override]
-        return self.radius * self.angle
-
-    def evaluate(self, u: FloatArray, order: int) -> FloatArray:
-        phi = u / self.radius
-        e1 = self.radial / self.radius
-        e2 = np.cross(self.axis, e1)
-        c, s = np.cos(phi)[:, None], np.sin(phi)[:, None]
-        if order == 0:
-            return self.centre + self.radius * (c * e1 + s * e2)
-        if order == 1:
-            return -s * e1 + c * e2
-        return (-c * e1 - s * e2) / self.radius
-
-    def distance(self, points: FloatArray) -> FloatArray:
-        d = points - self.centre
-        h = d @ self.axis
-        planar = d - h[:, None] * self.axis
-        e1 = self.radial / self.radius
-        e2 = np.cross(self.axis, e1)
-        phi = np.mod(np.arctan2(planar @ e2, planar @ e1), 2.0 * np.pi)
-        rho = np.linalg.norm(planar, axis=1)
-        on_arc = np.sqrt(h**2 + (rho - self.radius) ** 2)
-        ends = np.minimum(
-            np.linalg.norm(points - self.evaluate(np.array([0.0]), 0)[0], axis=1),
-            np.linalg.norm(points - self.evaluate(np.array([self.length]), 0)[0], axis=1),
-        )
-        inside = phi <= self.angle + 1e-15
-        return np.where(inside, np.minimum(on_arc, ends), ends)
-
-
-# ---------------------------------------------------------------------- rotation parts
-class _Rotation(ABC):
-    """The orientation over a local parameter ``u``: R(u), ω_u (base axes), dω_u/du."""
-
-    @abstractmethod
-    def evaluate(self, u: FloatArray, order: int) -> FloatArray:
-        """R (N, 3, 3) for order 0, ω (N, 3) for 1, dω/du (N, 3) for 2."""
-
-    @property
-    @abstractmethod
-    def max_rate(self) -> float:
-        """Largest ``‖ω_u‖`` on the piece [rad per unit of u]."""
-
-
-@dataclass
-class _Slerp(_Rotation):
-    """``R(u) = R0 exp((u + u0) κ)``: constant rate κ (body axes of R0) [rad per unit u]."""
-
-    R0: FloatArray
-    kappa: FloatArray
-    u0: float = 0.0
-
-    def evaluate(self, u: FloatArray, order: int) -> FloatArray:
-        if order == 0:
-            return self.R0 @ exp3_batch((u + self.u0)[:, None] * self.kappa)
-        if order == 1:
-            return np.repeat((self.R0 @ self.kappa)[None], u.size, 0)
-        return np.zeros((u.size, 3))
-
-    @property
-    def max_rate(self) -> float:
-        return float(np.linalg.norm(self.kappa))
-
-
-@dataclass
-class _Follow(_Rotation):
-    """``R(u) = Rot(axis, u / radius) R0``: the orientation turns with an arc."""
-
-    R0: FloatArray
-    axis: FloatArray
-    radius: float
-
-    def evaluate(self, u: FloatArray, order: int) -> FloatArray:
-        if order == 0:
-            return exp3_batch((u / self.radius)[:, None] * self.axis) @ self.R0
-        if order == 1:
-            return np.repeat((self.axis / self.radius)[None], u.size, 0)
-        return np.zeros((u.size, 3))
-
-    @property
-    def max_rate(self) -> float:
-        return 1.0 / self.radius
-
-
-@dataclass
-class _BlendRotation(_Rotation):
-    """The orientation blend of a via: ``R = R_i exp(−f κ_in) exp(g κ_out)``, ``u ∈ [0, 2b]``.
-
-    ``f = (2b − u)² / (4b)`` and ``g = u² / (4b)`` take the incoming slerp's remaining
-    progress down and the outgoing one's up quadratically (Taylor's blend), so the rotation and
-    its rate match both slerps at the ends: ``ω = R_i A (−f' κ_in + g' κ_out)`` with
-    ``A = exp(−f κ_in)``, and ``dω/du = R_i A (−f'' κ_in + g'' κ_out − f' g' κ_in × κ_out)``.
-    """
-
-    Ri: FloatArray
-    kappa_in: FloatArray
-    kappa_out: FloatArray
-    half: float  # b
-
-    def _fg(self, u: FloatArray) -> tuple[FloatArray, ...]:
-        b = self.half
-        f = (2 * b - u) ** 2 / (4 * b)
-        g = u**2 / (4 * b)
-        fp = -(2 * b - u) / (2 * b)
-        gp = u / (2 * b)
-        return f, g, fp, gp
-
-    def evaluate(self, u: FloatArray, order: int) -> FloatArray:
-        f, g, fp, gp = self._fg(u)
-        A = exp3_batch(-f[:, None] * self.kappa_in)
-        if order == 0:
-            return self.Ri @ A @ exp3_batch(g[:, None] * self.kappa_out)
-        if order == 1:
-            body = -fp[:, None] * self.kappa_in + gp[:, None] * self.kappa_out
-        else:
-            c = 1.0 / (2 * self.half)
-            body = (
-                -c * self.kappa_in
-                + c * self.kappa_out
-                - (fp * gp)[:, None] * np.cross(self.kappa_in, self.kappa_out)
-            )
-        return np.einsum("ij,njk,nk->ni", self.Ri, A, body)
-
-    @property
-    def max_rate(self) -> float:
-        return float(max(np.linalg.norm(self.kappa_in), np.linalg.norm(self.kappa_out)))
-
-
 @dataclass
 class _Piece:
     s0: float
     length: float
-    position: _Position
-    rotation: _Rotation
+    position: OriginCurve
+    rotation: RotationLaw
 
 
 # ---------------------------------------------------------------------- the paths
@@ -484,15 +255,15 @@ class LinePath(CartesianPath):
         w = log3(T0[:3, :3].T @ T1[:3, :3])
         angle = float(np.linalg.norm(w))
         if length > SAME_POSITION_TOL:
-            position: _Position = _Segment(T0[:3, 3], d / length, length)
+            position: OriginCurve = Segment(T0[:3, 3], d / length, length)
             self._unit = "m"
         elif angle > SAME_ROTATION_TOL:
             length = angle
-            position = _Fixed(T0[:3, 3], angle)
+            position = Fixed(T0[:3, 3], angle)
             self._unit = "rad"
         else:
             raise InvalidInput("T_start and T_goal are the same pose: a line needs motion")
-        self._pieces = [_Piece(0.0, length, position, _Slerp(T0[:3, :3], w / length))]
+        self._pieces = [_Piece(0.0, length, position, Slerp(T0[:3, :3], w / length))]
         self.T_start = T0
         self.T_goal = T1
 
@@ -500,7 +271,7 @@ class LinePath(CartesianPath):
     def direction(self) -> FloatArray:
         """Unit direction of the origin's motion (zeros for a rotation in place)."""
         position = self._pieces[0].position
-        return position.direction.copy() if isinstance(position, _Segment) else np.zeros(3)
+        return position.direction.copy() if isinstance(position, Segment) else np.zeros(3)
 
     @property
     def rotation_angle(self) -> float:
@@ -561,7 +332,7 @@ class ArcPath(CartesianPath):
         if radius < 1e-9:
             raise InvalidInput("the start position lies on the arc's axis (radius 0)")
         choice(orientation, "orientation mode", ORIENTATION_MODES)
-        arc = _Arc(c, n, radial, radius, min(angle, 2.0 * math.pi))
+        arc = Arc(c, n, radial, radius, min(angle, 2.0 * math.pi))
         length = arc.length
         R0 = T0[:3, :3]
         if orientation == "slerp":
@@ -570,15 +341,13 @@ class ArcPath(CartesianPath):
             T_goal = np.eye(4)
             T_goal[:3, :3] = real_array(R_goal, "R_goal", (3, 3), finite=False)
             R1 = _pose(T_goal, "R_goal")[:3, :3]
-            rotation: _Rotation = _Slerp(R0, log3(R0.T @ R1) / length)
+            rotation: RotationLaw = Slerp(R0, log3(R0.T @ R1) / length)
         else:
             if R_goal is not None:
                 raise InvalidInput(
                     f"R_goal is only used with orientation='slerp', not {quote(orientation)}"
                 )
-            rotation = (
-                _Follow(R0, n, radius) if orientation == "follow" else _Slerp(R0, np.zeros(3))
-            )
+            rotation = Follow(R0, n, radius) if orientation == "follow" else Slerp(R0, np.zeros(3))
         self._pieces = [_Piece(0.0, length, arc, rotation)]
         self.orientation = orientation
         self.T_start = T0
@@ -696,7 +465,7 @@ class ViaPosePath(CartesianPath):
         e = seg / lengths[:, None]
         # blends: tangent distance t_i, position part, half-length b_i (in s)
         tangent = np.zeros(n)
-        blends: list[tuple[_Position, float]] = []
+        blends: list[tuple[OriginCurve, float]] = []
         for i in range(1, n - 1):
             t = float(min(radii[i - 1], lengths[i - 1] / 2, lengths[i] / 2))
             tangent[i] = t
@@ -709,21 +478,21 @@ class ViaPosePath(CartesianPath):
                 )
             start = P[i] - t * e_in
             if gamma <= STRAIGHT_TOL:
-                blends.append((_Segment(start, e_in, 2 * t), t))
+                blends.append((Segment(start, e_in, 2 * t), t))
                 continue
             rho = t / math.tan(gamma / 2)
             m = e_out - (e_out @ e_in) * e_in
             m /= np.linalg.norm(m)
             centre = start + rho * m
-            arc = _Arc(centre, cross / np.linalg.norm(cross), start - centre, rho, gamma)
+            arc = Arc(centre, cross / np.linalg.norm(cross), start - centre, rho, gamma)
             blends.append((arc, arc.length / 2))
         # layout in s: segment i (straight part), then blend i + 1
-        positions: list[tuple[_Position, float]] = []
+        positions: list[tuple[OriginCurve, float]] = []
         via_s = np.zeros(n)
         s = 0.0
         for i in range(n - 1):
             straight = lengths[i] - tangent[i] - tangent[i + 1]
-            positions.append((_Segment(P[i] + tangent[i] * e[i], e[i], straight), straight))
+            positions.append((Segment(P[i] + tangent[i] * e[i], e[i], straight), straight))
             s += straight
             if i + 1 < n - 1:
                 blend, half = blends[i]
@@ -737,9 +506,9 @@ class ViaPosePath(CartesianPath):
         for k, (position, length) in enumerate(positions):
             i = k // 2  # segment index (even k) or the blend after segment i (odd k)
             if k % 2 == 0:
-                rotation: _Rotation = _Slerp(R[i], kappa[i], s - via_s[i])
+                rotation: RotationLaw = Slerp(R[i], kappa[i], s - via_s[i])
             else:
-                rotation = _BlendRotation(R[i + 1], kappa[i], kappa[i + 1], length / 2)
+                rotation = BlendRotation(R[i + 1], kappa[i], kappa[i + 1], length / 2)
             if length > 0:
                 pieces.append(_Piece(s, length, position, rotation))
             s += length

@@ -36,7 +36,8 @@ from manip.errors import InvalidInput
 from manip.safety import quote
 from manip.safety.budget import require_count
 from manip.spatial import FloatArray
-from manip.trajectory.base import MAX_DURATION, PiecewisePolynomial, positive_duration
+from manip.trajectory.arguments import MAX_DURATION, positive_duration
+from manip.trajectory.base import PiecewisePolynomial
 from manip.validate import real_array
 
 __all__ = [

@@ -34,7 +34,9 @@ import numpy as np
 from manip.errors import InvalidInput
 from manip.safety import require_memory
 from manip.spatial import FloatArray
-from manip.trajectory.base import Limits, Trajectory, finite_count
+from manip.trajectory.arguments import finite_count
+from manip.trajectory.base import Trajectory
+from manip.trajectory.limits import Limits
 from manip.validate import require_json
 
 if TYPE_CHECKING:  # pragma: no cover

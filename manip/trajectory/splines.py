@@ -36,8 +36,8 @@ from scipy.interpolate import CubicSpline, make_interp_spline
 from manip.errors import InvalidInput
 from manip.safety import quote
 from manip.spatial import FloatArray
-from manip.trajectory.base import PiecewisePolynomial, positive_duration
-from manip.trajectory.blends import lspb_min_time
+from manip.trajectory.arguments import positive_duration
+from manip.trajectory.base import PiecewisePolynomial
 from manip.trajectory.polynomial import (
     check_duration,
     check_long,
@@ -48,6 +48,7 @@ from manip.trajectory.polynomial import (
     quintic,
     waypoint_array,
 )
+from manip.trajectory.trapezoidal import lspb_min_time
 
 __all__ = [
     "cubic_spline",

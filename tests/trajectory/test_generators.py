@@ -13,9 +13,10 @@ from hypothesis import strategies as st
 from scipy.interpolate import CubicSpline
 
 from manip.errors import InvalidInput, ResourceLimitExceeded
-from manip.trajectory.base import Limits, PiecewisePolynomial
-from manip.trajectory.blends import blend_time, lspb, lspb_min_time, lspb_via
+from manip.trajectory.base import PiecewisePolynomial
+from manip.trajectory.blends import lspb_via
 from manip.trajectory.generators import GENERATOR_METHODS, joint_trajectory
+from manip.trajectory.limits import Limits
 from manip.trajectory.polynomial import (
     continuous_velocities,
     cubic,
@@ -28,6 +29,7 @@ from manip.trajectory.polynomial import (
     quintic_via,
 )
 from manip.trajectory.splines import allocate_times, bspline, cubic_spline, min_jerk_via
+from manip.trajectory.trapezoidal import blend_time, lspb, lspb_min_time
 
 TOL = 1e-12
 WAYPOINTS = np.array(

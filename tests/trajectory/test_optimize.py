@@ -13,8 +13,11 @@ import manip
 from manip.errors import InvalidInput, JointLimitError, ResourceLimitExceeded
 from manip.safety import resource_limits
 from manip.trajectory import optimize
-from manip.trajectory.base import Limits, PiecewisePolynomial
-from manip.trajectory.optimize import SplineOptimization, optimize_spline
+from manip.trajectory.base import PiecewisePolynomial
+from manip.trajectory.limits import Limits
+from manip.trajectory.optimize import SplineOptimization, clear_cache, optimize_spline
+from manip.trajectory.optimize import solve as optimize_solve
+from manip.trajectory.optimize.cache import KINEMATIC_NLPS, ROBOT_CACHE_KEY, NLPCache
 
 #: Waypoints are passed to this distance [rad].
 WAYPOINT_TOL = 1e-9
@@ -104,6 +107,15 @@ def test_cached_structure_is_reused(fastest, waypoints, panda_limits) -> None:
     # new waypoints, same structure: still warm
     other = optimize_spline(7, waypoints[::-1].copy(), panda_limits)
     assert not other.cold and other.success
+
+
+def test_clear_cache_forgets_kinematic_nlps(waypoints, panda_limits) -> None:
+    optimize_spline(7, waypoints[:3], panda_limits, segments=2)
+    assert len(KINEMATIC_NLPS) >= 1
+    clear_cache()
+    assert len(KINEMATIC_NLPS) == 0
+    again = optimize_spline(7, waypoints[:3], panda_limits, segments=2)
+    assert again.cold and again.build_time > 0.0
 
 
 @pytest.mark.parametrize("degree", [3, 4])
@@ -204,6 +216,8 @@ def test_torque_limits(puma, puma_torque_case) -> None:
     r = optimize_spline(puma, PUMA_W, limits, segments=2, collocation=3)
     assert r.success, r.reason
     assert r.duration > 1.05 * free.duration  # the torque limits bind
+    nlps = puma.cache[ROBOT_CACHE_KEY]  # torque problems are kept with the robot
+    assert isinstance(nlps, NLPCache) and len(nlps) >= 1
     ratio = np.abs(torques(puma, r.trajectory, 4001)).max(axis=0) / effort
     assert ratio.max() <= 1 + 1e-9
     assert ratio.max() > 0.95
@@ -214,7 +228,7 @@ def test_a_violated_limit_is_never_a_success(puma, puma_torque_case, monkeypatch
     """One collocation point per piece and no retry: IPOPT converges, the torques between the
     collocation points exceed the limit, and the result says so."""
     _, limits, _ = puma_torque_case
-    monkeypatch.setattr(optimize, "TORQUE_RETRIES", 0)
+    monkeypatch.setattr(optimize_solve, "TORQUE_RETRIES", 0)
     r = optimize_spline(puma, PUMA_W, limits, segments=2, collocation=1)
     assert r.status == "Solve_Succeeded"
     assert not r.success

@@ -194,12 +194,12 @@ def build_report(robot: Robot, options: ReportOptions | None = None) -> Report:
     Returns:
         The :class:`Report` (write it with :func:`write_report`).
     """
-    from manip.version import __version__
     from manip.kinematics import fk
     from manip.render import figures as plots
     from manip.singularity import analyse, default_task, distribution, nearest_singularity
     from manip.singularity import singularity_map as make_map
     from manip.spatial import matrix_to_rpy
+    from manip.version import __version__
     from manip.workspace import compute_workspace
 
     options = options or ReportOptions()
