@@ -177,7 +177,7 @@ def timing_rows(name: str, seeds: int, grids: tuple[int, ...], repeats: int, tor
                     effort,
                 )
             rob = robot if torque else None
-            time_optimal(path, lim, robot=rob, grid=N)  # load the compiled passes
+            time_optimal(path, lim, robot=rob, grid=N, strict=True)  # load the compiled passes
             # the same discretised problem as TOPP-RA: limits at the grid points only
             t_ours, ours = median_time(
                 repeats, time_optimal, path, lim, robot=rob, grid=N, dense=False

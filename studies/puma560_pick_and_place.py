@@ -107,7 +107,7 @@ def main(out: Path) -> None:
         moves[method] = tr.joint_trajectory(method, np.array([start, goal]), vmax=VMAX, amax=AMAX)
     t0 = time.perf_counter()
     topp = tr.time_optimal(
-        tr.quintic(start, goal, 1.0), limits, robot=robot, payload=PART, grid=400
+        tr.quintic(start, goal, 1.0), limits, robot=robot, payload=PART, grid=400, strict=True
     )
     moves["time-optimal (TOPP)"] = topp.trajectory
     topp_time = time.perf_counter() - t0

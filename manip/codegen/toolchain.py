@@ -1,8 +1,7 @@
 """The one C compiler toolchain of manip: find, build, cache, load and verify compiled kernels.
 
-Compiled kernels go through :func:`compile_cached` (today the batch FK and Jacobian kernels and
-the compiled CasADi functions; the batch IK kernel and the TOPP passes still build through
-compatibility aliases of :mod:`manip.kinematics.batch` and move here next):
+Every compiled kernel goes through :func:`compile_cached`: the batch FK and Jacobian kernels,
+the compiled CasADi functions, the batch IK kernel and the TOPP passes:
 
 1. **Find** the compiler (:func:`find_compiler`): ``$CC`` when set (split like a shell; a
    program that cannot be found means no compiler), else the first of ``cc``, ``gcc``,

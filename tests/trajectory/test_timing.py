@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import ctypes
 import json
 import math
+import re
 
 import numpy as np
 import pinocchio as pin
@@ -19,6 +21,7 @@ from manip.trajectory.base import Limits, PiecewisePolynomial, TimeParameterized
 from manip.trajectory.timing import (
     TimingInfeasible,
     chord_length_path,
+    compiled,
     path_dynamics,
     time_optimal,
     time_optimal_through,
@@ -30,7 +33,7 @@ BETWEEN_GRID_POINTS = 1e-3
 
 
 def _compiled_available() -> bool:
-    return timing_module._compiled_kernel(required=False) is not None
+    return timing_module.compiled_available()
 
 
 BACKENDS = [
@@ -279,8 +282,135 @@ def test_payload_slows_a_torque_limited_motion(puma) -> None:
 
 def test_torque_below_gravity_is_infeasible(puma) -> None:
     path = line(np.zeros(6), np.array([0.3, 0.2, 0.1, 0.0, 0.0, 0.0]))
+    result = time_optimal(path, limits(6, 3.0, 20.0, effort=1.0), robot=puma, grid=100)
+    assert not result.feasible
+    assert result.status == "no-speed"
+    assert re.search("no path speed meets the limits at s =", result.reason)
+    assert result.s_infeasible == result.s[0]  # gravity needs more than 1 N·m from the start
+    assert result.trajectory is None and math.isnan(result.duration)
+    assert result.sd.size == result.sdd.size == result.t.size == result.usage.size == 0
+    assert result.active == () and result.active_fractions() == {}
+    assert result.torque and result.grid_size == 100
+    assert np.all(np.isnan(result.controllable))  # the backward pass never started
+    out = result.to_dict()
+    assert out["feasible"] is False and out["status"] == "no-speed"
+    assert out["reason"] == result.reason and out["s_infeasible"] == result.s_infeasible
+    assert out["duration"] is None
+    json.dumps(out, allow_nan=False)
+
+
+def test_strict_raises_when_infeasible(puma) -> None:
+    path = line(np.zeros(6), np.array([0.3, 0.2, 0.1, 0.0, 0.0, 0.0]))
+    tight = limits(6, 3.0, 20.0, effort=1.0)
+    with pytest.raises(TimingInfeasible, match="s =") as info:
+        time_optimal(path, tight, robot=puma, grid=100, strict=True)
+    assert info.value.s == 0.0
+    assert info.value.reason == time_optimal(path, tight, robot=puma, grid=100).reason
+    waypoints = np.array([np.zeros(6), [0.3, 0.2, 0.1, 0.0, 0.0, 0.0]])
+    assert not time_optimal_through(waypoints, tight, robot=puma, grid=100).feasible
     with pytest.raises(TimingInfeasible, match="s ="):
-        time_optimal(path, limits(6, 3.0, 20.0, effort=1.0), robot=puma, grid=100)
+        time_optimal_through(waypoints, tight, robot=puma, grid=100, strict=True)
+    with pytest.raises(InvalidInput, match="strict must be True or False"):
+        time_optimal(path, tight, robot=puma, strict="yes")
+
+
+def test_feasible_result_status(spline_path) -> None:
+    result = time_optimal(spline_path, limits(7, 2.0, 5.0), grid=200)
+    assert result.feasible and result.status == "optimal" and result.reason == ""
+    assert math.isnan(result.s_infeasible)
+    out = result.to_dict()
+    assert out["feasible"] is True and out["status"] == "optimal"
+    assert out["s_infeasible"] is None and out["duration"] == result.duration
+    json.dumps(out, allow_nan=False)
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_speeds_the_limits_cannot_meet_are_a_status(backend: str) -> None:
+    """End speed 20 over a velocity limit of ṡ ≤ 10: no stage before the end reaches it; the
+    same start speed: it is outside the start's controllable set."""
+    path = line(np.zeros(2), np.array([0.1, 0.05]))
+    lim = limits(2, 1.0, 1.0)
+    fast_end = time_optimal(path, lim, grid=100, end_speed=20.0, backend=backend)
+    assert not fast_end.feasible and fast_end.status == "cannot-stop"
+    assert "cannot be reached at rest from s = 0.99" in fast_end.reason
+    assert fast_end.s_infeasible == pytest.approx(0.99)
+    # the backward pass filled the controllable sets from the end down to the failure
+    assert np.all(np.isnan(fast_end.controllable[:-1]))
+    np.testing.assert_allclose(fast_end.controllable[-1], [400.0, 400.0])
+    fast_start = time_optimal(path, lim, grid=100, start_speed=20.0, backend=backend)
+    assert not fast_start.feasible and fast_start.status == "start-speed"
+    assert "controllable range" in fast_start.reason and fast_start.s_infeasible == 0.0
+    assert np.all(np.isfinite(fast_start.controllable))
+    assert fast_start.backend == fast_end.backend == backend
+
+
+def test_backends_agree_on_infeasibility(puma) -> None:
+    if not _compiled_available():
+        pytest.skip("no C compiler for the compiled TOPP passes")
+    path = line(np.zeros(6), np.array([0.3, 0.2, 0.1, 0.0, 0.0, 0.0]))
+    lim = limits(6, 3.0, 20.0, effort=1.0)
+    a = time_optimal(path, lim, robot=puma, grid=100, backend="numpy")
+    b = time_optimal(path, lim, robot=puma, grid=100, backend="compiled")
+    assert (a.status, a.reason, a.s_infeasible) == (b.status, b.reason, b.s_infeasible)
+    np.testing.assert_allclose(a.max_sd, b.max_sd, rtol=1e-9, equal_nan=True)
+    short = line(np.zeros(2), np.array([0.1, 0.05]))
+    a = time_optimal(short, limits(2, 1.0, 1.0), grid=50, end_speed=20.0, backend="numpy")
+    b = time_optimal(short, limits(2, 1.0, 1.0), grid=50, end_speed=20.0, backend="compiled")
+    assert a.status == "cannot-stop"
+    assert (a.status, a.reason, a.s_infeasible) == (b.status, b.reason, b.s_infeasible)
+    np.testing.assert_allclose(a.controllable, b.controllable, rtol=1e-9, equal_nan=True)
+
+
+# ---------------------------------------------------------------------- compiled passes
+def test_compiled_passes_come_from_the_toolchain(tmp_path, monkeypatch) -> None:
+    """Built by toolchain.compile_cached into $MANIP_CACHE_DIR/timing, verified, then found in
+    the process and on disk."""
+    if not _compiled_available():
+        pytest.skip("no C compiler for the compiled TOPP passes")
+    from manip.codegen import toolchain
+
+    monkeypatch.setenv("MANIP_CACHE_DIR", str(tmp_path))
+    monkeypatch.setattr(toolchain, "LIBRARIES", toolchain.LibraryRegistry())
+    assert timing_module.kernel_cache_dir() == tmp_path / "timing"
+    built = compiled.build_passes()
+    assert built.origin == "built"
+    assert built.path.parent == tmp_path / "timing" and built.path.name.startswith("topp_")
+    assert built.flags == toolchain.PORTABLE_FLAGS[0]
+    assert compiled.verify_passes(built.value) == ""
+    assert compiled.build_passes().origin == "memory"
+    monkeypatch.setattr(toolchain, "LIBRARIES", toolchain.LibraryRegistry())
+    again = compiled.build_passes()
+    assert again.origin == "disk" and again.path == built.path
+
+
+def test_the_check_rejects_passes_that_disagree_with_numpy() -> None:
+    calls = []
+
+    def wrong(N, K, a, b, c, l_, xv, x_start, x_end, lo, hi, xs, Xlo, Xhi):
+        calls.append(N)
+        for pointer, size in ((lo, N + 1), (hi, N + 1), (xs, N + 1), (Xlo, N), (Xhi, N)):
+            np.ctypeslib.as_array((ctypes.c_double * size).from_address(pointer))[:] = 1.0
+        return -1
+
+    assert "disagree with numpy" in compiled.verify_passes(wrong)
+
+    def failing(*args):
+        return 0
+
+    assert "failed (no-speed) where numpy succeeds" in compiled.verify_passes(failing)
+    assert calls
+
+
+def test_derivative_coefficients_are_the_paths_derivatives(spline_path) -> None:
+    from manip.trajectory.timing.grid import derivative_coefficients, piece_values
+
+    s = np.linspace(0.0, spline_path.duration, 97)
+    piece = np.clip(np.searchsorted(spline_path.ppoly.x, s, side="right") - 1, 0, 6)
+    for order in range(4):
+        got = piece_values(spline_path, s, piece, order)
+        np.testing.assert_allclose(got, spline_path.evaluate(s, order), rtol=1e-12, atol=1e-12)
+    assert derivative_coefficients(spline_path, 4).shape == (1, 7, 7)
+    assert not np.any(derivative_coefficients(spline_path, 4))
 
 
 # ---------------------------------------------------------------------- through waypoints, input
@@ -358,15 +488,24 @@ def test_dense_default_meets_the_limits_between_grid_points() -> None:
 def _path_and_limits():
     path = chord_length_path(np.array([[0.0, 0.0, 0.0], [0.5, -0.3, 0.2], [1.0, 0.2, -0.4]]))
     return path, Limits.unlimited(3).__class__(
-        *[np.full(3, -np.inf), np.full(3, np.inf), np.ones(3), 2 * np.ones(3),
-          np.full(3, np.inf), np.full(3, np.inf)]
+        *[
+            np.full(3, -np.inf),
+            np.full(3, np.inf),
+            np.ones(3),
+            2 * np.ones(3),
+            np.full(3, np.inf),
+            np.full(3, np.inf),
+        ]
     )
 
 
 def test_huge_grids_are_refused_before_they_are_made():
     path, limits = _path_and_limits()
     refused(lambda: time_optimal(path, limits, grid=10**9), "grid intervals")
-    refused(lambda: time_optimal(path, limits, grid=10**14), "100,000,000,000,00. grid intervals of a time-optimal")
+    refused(
+        lambda: time_optimal(path, limits, grid=10**14),
+        "100,000,000,000,00. grid intervals of a time-optimal",
+    )
     with resource_limits(memory="1M"):
         exc = refused(lambda: time_optimal(path, limits, grid=10_000), "would need .* of memory")
         assert exc.option == "memory"
