@@ -5,7 +5,7 @@ returned configuration meets both tolerances (position [m], orientation [rad]); 
 target is a failure that carries the closest configuration found and its residual.
 
 * :func:`solve` with ``solver="fast"`` (default): damped least squares / Levenberg–Marquardt with
-  adaptive damping on the compiled batch kernel (:mod:`manip.ik.kernel`), joint limits
+  adaptive damping on the compiled batch kernel (:mod:`manip.ik.fast`), joint limits
   respected, random restarts within a restart count and a time budget.
 * ``solver="analytic"``: the closed forms of :mod:`manip.ik.analytic` (Pieper's method for
   spherical wrists, planar 2R/3R), the solution nearest the start configuration.
@@ -193,8 +193,8 @@ def _solve_analytic(
 def starts_bytes(robot: Robot, frame_id: int, rows: float, fast: FastOptions) -> float:
     """Bytes of ``rows`` IK starts solved in one kernel call: the starts, their targets and
     the converged candidates (8 (16 + 2 nq) + 112 per row) plus the kernel's rows
-    (:func:`manip.ik.kernel.batch_bytes` on the backend that will run)."""
-    from manip.ik.kernel import batch_bytes
+    (:func:`manip.ik.fast.batch_bytes` on the backend that will run)."""
+    from manip.ik.fast import batch_bytes
 
     kernel = batch_bytes(robot.model, frame_id, rows, cache=robot.cache, backend=fast.backend)
     return float(rows) * (8 * (16 + 2 * robot.nq) + 112) + kernel

@@ -1,6 +1,6 @@
 """The fast numeric solver: damped least squares with restarts, on the compiled batch kernel.
 
-One target is solved by the batch kernel (:func:`manip.ik.kernel.dls_batch`): from the start
+One target is solved by the batch kernel (:func:`manip.ik.fast.dls_batch`): from the start
 configuration alone first; then from ``max_restarts`` random configurations inside the joint
 limits, the rows of one group in one call, where the first row that converges stops the others
 (the rows after it are never started, so unused restarts cost nothing); once more from fresh
@@ -79,8 +79,8 @@ class FastOptions:
         """Refuse settings whose iterations (``max_iter`` per start, the start and twice
         ``max_restarts`` starts: the seeded table and one fresh round) exceed the sample limit,
         or whose restart table and kernel rows (numpy's figure,
-        :func:`~manip.ik.kernel.row_bytes`) exceed the memory limit."""
-        from manip.ik.kernel import row_bytes  # the kernel module loads when a solve needs it
+        :func:`~manip.ik.fast.row_bytes`) exceed the memory limit."""
+        from manip.ik.fast import row_bytes  # the kernel module loads when a solve needs it
 
         iterations = (1.0 + 2.0 * self.max_restarts) * max(self.max_iter, 1)
         rows = max(self.max_restarts, 1)
@@ -127,7 +127,7 @@ def kernel_solve(
 ):
     """One call of the batch DLS kernel (rows = (target, start) pairs; rows of one ``groups``
     label stop once one of them converges)."""
-    from manip.ik.kernel import dls_batch
+    from manip.ik.fast import dls_batch
 
     return dls_batch(
         robot.model,

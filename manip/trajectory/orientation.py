@@ -70,7 +70,7 @@ def log3(R: ArrayLike) -> FloatArray:
 def rotation_angles(Ra: ArrayLike, Rb: ArrayLike) -> FloatArray:
     """Angles of ``Raᵀ Rb`` for stacks of rotations (N, 3, 3) [rad], accurate near 0 and π.
 
-    ``θ = atan2(‖w‖, tr − 1)`` with ``w`` the antisymmetric part (as :mod:`manip.ik.kernel`).
+    ``θ = atan2(‖w‖, tr − 1)`` with ``w`` the antisymmetric part (as :mod:`manip.ik.fast.log3`).
     """
     Ra, Rb = (_rotations(R, name) for R, name in ((Ra, "Ra"), (Rb, "Rb")))
     if Ra.shape != Rb.shape and 1 not in (len(Ra), len(Rb)):

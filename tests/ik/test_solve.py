@@ -346,9 +346,9 @@ def test_bad_arguments_are_invalid_input(call, message):
 
 
 def test_wide_joint_limits_wrap_in_constant_time():
-    from manip.ik.analytic import _wrap_into_limits
+    from manip.ik.analytic import wrap_toward_zero
 
     start = time.perf_counter()
-    q, inside = _wrap_into_limits(np.array([7.0]), [True], np.array([-1e15]), np.array([1e15]))
+    q, inside = wrap_toward_zero(np.array([7.0]), [True], np.array([-1e15]), np.array([1e15]))
     assert time.perf_counter() - start < 0.1
     assert inside and q[0] == pytest.approx(7.0 - 2 * math.pi)

@@ -20,7 +20,7 @@ from manip import ik
 from manip.description.dh import DHLink, DHTable, tool_from_xyz_rpy
 from manip.errors import InvalidInput, ResourceLimitExceeded
 from manip.kinematics import fk, fk_batch
-from manip.model.robot import from_dh
+from manip.model.load import from_dh
 from manip.safety import resource_limits
 from manip.spatial import rpy_to_matrix, transform
 from manip.trajectory.cartesian import (

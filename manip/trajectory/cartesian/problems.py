@@ -40,7 +40,7 @@ __all__ = [
 
 def classify(ctx: PathContext, k: int, knot: Knot, q_ref: FloatArray) -> dict[str, Any]:
     """Why a knot failed: another solution exists (branch), only outside limits, or none."""
-    from manip.ik.kernel import dls_batch
+    from manip.ik.fast import dls_batch
     from manip.ik.numeric import random_starts
 
     robot = ctx.robot

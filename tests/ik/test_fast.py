@@ -1,6 +1,6 @@
-"""Batch damped-least-squares IK kernel: convergence, limits, unreachable targets, the compiled
-and numpy backends against a pure-Python/Pinocchio reference of the same algorithm, log3,
-fallbacks and input checks."""
+"""The fast IK solver (manip.ik.fast, batch damped least squares): convergence, limits,
+unreachable targets, the compiled and numpy backends against a pure-Python/Pinocchio reference of
+the same algorithm, log3, fallbacks, verification and input checks."""
 
 from __future__ import annotations
 
@@ -11,12 +11,16 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-import manip.kinematics.batch as bf
-from manip.errors import InvalidInput
-from manip.ik import kernel as K
+from manip.codegen import toolchain
+from manip.codegen.c_emit import c_point_statements
+from manip.codegen.trace import trace_frame
+from manip.errors import CompilationFailed, CompilerNotFound, InvalidInput
+from manip.ik import fast as K
+from manip.ik.fast import build
+from manip.ik.fast.solver import solver_for
 from manip.model.robot import Robot, load
 
-HAS_CC = bf.find_compiler() is not None
+HAS_CC = toolchain.find_compiler() is not None
 needs_cc = pytest.mark.skipif(not HAS_CC, reason="no C compiler")
 BACKENDS = ("compiled", "numpy") if HAS_CC else ("numpy",)
 
@@ -458,7 +462,7 @@ def test_log3_is_exact_near_zero_and_pi():
 @needs_cc
 def test_compiled_log3_and_pose_entry_points_match(robots):
     robot = get(robots, "erd:panda")
-    library = K._solver(robot.model, robot.frame_id(), robot.cache).compiled()
+    library = solver_for(robot.model, robot.frame_id(), robot.cache).compiled()
     rng = np.random.default_rng(1)
     axes = rng.normal(size=(50, 3))
     angles = np.concatenate([rng.uniform(0, np.pi, 40), np.pi - np.logspace(-14, -1, 10)])
@@ -476,14 +480,14 @@ def test_no_compiler_auto_uses_numpy_and_compiled_raises(robots, monkeypatch):
     model, fid = robot.model, robot.frame_id()
     rng = np.random.default_rng(4)
     targets, q0 = fk(model, fid, random_q(model, 10, rng)), random_q(model, 10, rng)
-    monkeypatch.setattr(bf, "find_compiler", lambda: None)
+    monkeypatch.setattr(toolchain, "find_compiler", lambda: None)
     cache: dict = {}
     kw = dict(cache=cache, lower=robot.lower, upper=robot.upper)
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         res = K.dls_batch(model, fid, targets, q0, **kw)
     assert res.backend == "numpy" and res.converged.any()
-    with pytest.raises(bf.CompilerNotFound, match="no C compiler"):
+    with pytest.raises(CompilerNotFound, match="no C compiler"):
         K.dls_batch(model, fid, targets, q0, backend="compiled", **kw)
     assert not K.compiled_available(model, fid, cache=cache)
 
@@ -499,7 +503,7 @@ def test_cc_naming_a_missing_program_falls_back(robots, monkeypatch):
         cache=cache, lower=robot.lower, upper=robot.upper,
     )
     assert res.backend == "numpy"
-    with pytest.raises(bf.CompilerNotFound, match="nonexistent"):
+    with pytest.raises(CompilerNotFound, match="nonexistent"):
         K.dls_batch(model, fid, np.eye(4)[None], np.zeros((1, 3)), cache=cache,
                     lower=robot.lower, upper=robot.upper, backend="compiled")
 
@@ -509,17 +513,25 @@ def test_a_library_failing_verification_is_never_used(robots, monkeypatch, tmp_p
     robot = get(robots, "planar3r")
     model, fid = robot.model, robot.frame_id()
     monkeypatch.setenv("MANIP_CACHE_DIR", str(tmp_path))
-    monkeypatch.setattr(K, "_LOADED", {})
-    monkeypatch.setattr(K, "_FAILED", {})
-    monkeypatch.setattr(K, "_GOOD_FLAGS", {})
-    monkeypatch.setattr(K, "_verify", lambda lib, m, f, p: "disagrees (simulated)")
+    monkeypatch.setattr(toolchain, "LIBRARIES", toolchain.LibraryRegistry())
+    checked = []
+
+    def wrong(library, model, frame_id, plan):
+        checked.append(library)
+        return "disagrees (simulated)"
+
+    monkeypatch.setattr(build, "verify_library", wrong)
     cache: dict = {}
     rng = np.random.default_rng(6)
     targets, q0 = fk(model, fid, random_q(model, 4, rng)), random_q(model, 4, rng)
     kw = dict(cache=cache, lower=robot.lower, upper=robot.upper)
-    with pytest.raises(bf.CompilationFailed, match="simulated"):
+    with pytest.raises(CompilationFailed, match="simulated"):
         K.dls_batch(model, fid, targets, q0, backend="compiled", **kw)
+    assert len(checked) == len(build.C_FLAGS)  # every flag set was tried
     assert K.dls_batch(model, fid, targets, q0, **kw).backend == "numpy"
+    with pytest.raises(CompilationFailed, match="simulated"):  # remembered, also for a new cache
+        K.dls_batch(model, fid, targets, q0, backend="compiled", **{**kw, "cache": {}})
+    assert len(checked) == len(build.C_FLAGS)  # and not built again
     assert not list((tmp_path / "ik_kernel").glob("*.so"))
 
 
@@ -527,9 +539,9 @@ def test_a_library_failing_verification_is_never_used(robots, monkeypatch, tmp_p
 def test_the_real_verification_passes_and_catches_a_wrong_kernel(robots, monkeypatch):
     robot = get(robots, "erd:ur5")
     model, fid = robot.model, robot.frame_id()
-    solver = K._solver(model, fid, robot.cache)
+    solver = solver_for(model, fid, robot.cache)
     library = solver.compiled()
-    assert K._verify(library, model, fid, solver.plan) == ""
+    assert build.verify_library(library, model, fid, solver.plan) == ""
 
     class Wrong:  # right pose, Jacobian and log3; one configuration entry off by 1e-6
         fkj, log3 = library.fkj, library.log3
@@ -540,7 +552,7 @@ def test_the_real_verification_passes_and_catches_a_wrong_kernel(robots, monkeyp
             np.ctypeslib.as_array(pointer, shape=(n, model.nq))[0, 0] += 1e-6
             return code
 
-    assert "disagrees" in K._verify(Wrong(), model, fid, solver.plan)
+    assert "disagrees" in build.verify_library(Wrong(), model, fid, solver.plan)
 
 
 def test_a_frame_behind_an_unsupported_joint_is_refused_clearly():
@@ -555,7 +567,7 @@ def test_a_frame_behind_an_unsupported_joint_is_refused_clearly():
     with pytest.raises(InvalidInput, match="Spherical"):
         K.dls_batch(model, fid, np.eye(4)[None], q0, backend="numpy", **kw)
     if HAS_CC:
-        with pytest.raises(bf.CompilationFailed, match="Spherical"):
+        with pytest.raises(CompilationFailed, match="Spherical"):
             K.dls_batch(model, fid, np.eye(4)[None], q0, backend="compiled", **kw)
 
 
@@ -629,13 +641,13 @@ def test_bad_arguments_raise_invalid_input(robots, mobile):
 
 def test_point_statements_emit_the_pose_and_jacobian_of_a_trace(robots):
     robot = get(robots, "planar2r")
-    trace = bf._trace(robot.model, robot.frame_id(), jacobian=True)
-    lines = bf.c_point_statements(trace, "q", ("T", "J"), indent="  ")
+    trace = trace_frame(robot.model, robot.frame_id(), jacobian=True)
+    lines = c_point_statements(trace, "q", ("T", "J"), indent="  ")
     assert sum(line.startswith("  T[") for line in lines) == 16
     assert sum(line.startswith("  J[") for line in lines) == 6 * robot.nv
     assert any("q[0]" in line for line in lines) and any("sin(" in line for line in lines)
     with pytest.raises(ValueError, match="writes 2 arrays"):
-        bf.c_point_statements(trace, "q", ("T",))
+        c_point_statements(trace, "q", ("T",))
 
 
 # ---------------------------------------------------------------------- resource limits
