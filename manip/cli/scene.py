@@ -114,7 +114,8 @@ def cmd_scene(args: argparse.Namespace) -> int:
     Raises:
         ManipError: bad input (the CLI prints it as one line and exits with status 2).
     """
-    from manip.render.scene.scene import Scene, load_trajectory_file, trajectory_samples
+    from manip.render.scene import Scene
+    from manip.render.scene.animation import load_trajectory_file, trajectory_samples
     from manip.safety import describe_path
 
     out = output_file(args.output, args.force, (".html", ".htm"))

@@ -9,13 +9,15 @@ its planar root joint, so it collides with the floor's obstacles like any link.
 
 The world is immutable and picklable: :meth:`CollisionWorld.with_obstacles` returns a new one;
 the scratch ``pinocchio.Data`` / ``GeometryData`` live per thread and are rebuilt after
-unpickling.
+unpickling. Obstacles are described here too (:func:`obstacle_objects` reads every form a user
+may give), so a scene draws the obstacles of a world (:meth:`Scene.add_obstacles
+<manip.render.scene.Scene.add_obstacles>`) and builds none of its own.
 """
 
 from __future__ import annotations
 
 import threading
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable
 from dataclasses import dataclass
 from typing import Any
 
@@ -41,10 +43,13 @@ class CollisionWorld:
     Args:
         model: The robot's kinematic model.
         collision_model: Its collision geometry with the self-collision pairs to check (see
-            :func:`manip.model.robot.set_self_collision_pairs`); copied, never changed.
+            :func:`manip.model.self_collision.set_self_collision_pairs`); copied, never changed.
         obstacles: World-fixed obstacles: ``GeometryObject`` (joint 0) or ``(coal geometry,
             4×4 pose)`` pairs, or a ``GeometryModel`` of such objects.
         self_collision: Whether the robot's own pairs are checked.
+        reserved: Names of the robot's other geometry (its visual model): obstacles given as a
+            ``GeometryModel`` leave out objects of these names, and numbered obstacles are
+            named around them, as around the collision geometry's names.
     """
 
     def __init__(
@@ -54,14 +59,15 @@ class CollisionWorld:
         obstacles: Any = (),
         *,
         self_collision: bool = True,
+        reserved: Iterable[str] = (),
     ) -> None:
         self.model = model
         self.robot_geometry = collision_model
         self.self_collision = bool(self_collision)
+        self.reserved = frozenset(reserved)
         self._robot_count = len(collision_model.geometryObjects)
-        self.geometry = self._build(
-            obstacle_objects(obstacles, {g.name for g in collision_model.geometryObjects})
-        )
+        taken = {g.name for g in collision_model.geometryObjects} | self.reserved
+        self.geometry = self._build(obstacle_objects(obstacles, taken))
         self._local = threading.local()
 
     @property
@@ -95,10 +101,11 @@ class CollisionWorld:
             self.robot_geometry,
             [*self.obstacles, *obstacle_objects(obstacles, self._names())],
             self_collision=self.self_collision,
+            reserved=self.reserved,
         )
 
     def _names(self) -> set[str]:
-        return {g.name for g in self.geometry.geometryObjects}
+        return {g.name for g in self.geometry.geometryObjects} | self.reserved
 
     @property
     def pairs(self) -> int:
@@ -169,6 +176,19 @@ class CollisionWorld:
             pin.computeCollisionsInParallel(1, local.pool, np.asfortranarray(Q.T), True), dtype=bool
         )
 
+    def collision_free(self, Q: Any) -> tuple[np.ndarray, int]:
+        """The rows of ``Q`` (shape ``(N, nq)``) that collide nowhere, and how many were
+        dropped (:meth:`in_collision_batch`; ``Q`` itself, as an array, when none collides).
+
+        Raises:
+            InvalidInput: ``Q`` is not of shape ``(N, nq)``.
+        """
+        Q = np.asarray(Q, dtype=float)
+        hit = self.in_collision_batch(Q)
+        if not hit.any():
+            return Q, 0
+        return Q[~hit], int(hit.sum())
+
     # ------------------------------------------------------------------ pickling
     def __getstate__(self) -> dict[str, Any]:
         state = self.__dict__.copy()
@@ -190,9 +210,10 @@ def obstacle_objects(obstacles: Any, taken: Iterable[str] = ()) -> list[pin.Geom
     """World-fixed geometry objects from what a user gives as obstacles.
 
     Args:
-        obstacles: A ``GeometryModel`` (its joint-0 objects whose names are not ``taken``), a
-            :class:`CollisionWorld` (its obstacles), or an iterable of ``GeometryObject``
-            (joint 0) and ``(coal geometry, pose)`` pairs (pose: 4×4 or ``pin.SE3``).
+        obstacles: A ``GeometryModel`` (its joint-0 objects whose names are not ``taken``), an
+            object with a ``geometry_model`` attribute holding one, a :class:`CollisionWorld`
+            (its obstacles), or an iterable of ``GeometryObject`` (joint 0) and ``(coal
+            geometry, pose)`` pairs (pose: 4×4 or ``pin.SE3``).
         taken: Names already used (the robot's geometry): obstacles are renamed around them.
 
     Raises:
@@ -201,6 +222,10 @@ def obstacle_objects(obstacles: Any, taken: Iterable[str] = ()) -> list[pin.Geom
     if isinstance(obstacles, CollisionWorld):
         return list(obstacles.obstacles)
     used = set(taken)
+    if not isinstance(obstacles, pin.GeometryModel) and isinstance(
+        getattr(obstacles, "geometry_model", None), pin.GeometryModel
+    ):
+        obstacles = obstacles.geometry_model
     if isinstance(obstacles, pin.GeometryModel):
         return [g for g in obstacles.geometryObjects if g.parentJoint == 0 and g.name not in used]
     if isinstance(obstacles, (str, bytes)) or not isinstance(obstacles, Iterable):
@@ -245,12 +270,45 @@ def _pair_object(item: Any, k: int, used: set[str]) -> pin.GeometryObject:
         ) from None
 
 
-def robot_world(robot: Any, obstacles: Sequence[Any] = (), *, self_collision: bool = True):
+def robot_world(robot: Any, obstacles: Any = (), *, self_collision: bool = True) -> CollisionWorld:
     """The collision world of a :class:`~manip.model.robot.Robot` (its model and collision
-    geometry)."""
+    geometry; its visual geometry's names are reserved, see :class:`CollisionWorld`).
+
+    Args:
+        robot: The robot.
+        obstacles: World-fixed obstacles (see :func:`obstacle_objects`).
+        self_collision: Whether the robot's own pairs are checked.
+    """
+    visual = getattr(robot, "visual_model", None)
     return CollisionWorld(
-        robot.model, robot.collision_model, obstacles, self_collision=self_collision
+        robot.model,
+        robot.collision_model,
+        obstacles,
+        self_collision=self_collision,
+        reserved=[g.name for g in visual.geometryObjects] if visual is not None else (),
     )
 
 
-__all__ = ["CollisionWorld", "Contact", "obstacle_objects", "robot_world"]
+def check_world(world: Any, robot: Any) -> CollisionWorld:
+    """``world``, checked to be a :class:`CollisionWorld` of ``robot``'s kinematic model.
+
+    Raises:
+        InvalidInput: not a collision world, or one of another model (its joints differ).
+    """
+    if not isinstance(world, CollisionWorld):
+        raise InvalidInput(
+            f"world must be a CollisionWorld (manip.model.collision.robot_world), "
+            f"got {type(world).__name__}"
+        )
+    model = robot.model
+    if world.model is not model and (
+        world.model.nq != model.nq or list(world.model.names) != list(model.names)
+    ):
+        raise InvalidInput(
+            f"the collision world is of another model ({world.model.nq} coordinates, joints "
+            f"{', '.join(list(world.model.names)[1:]) or 'none'}) than robot {quote(robot.name)}"
+        )
+    return world
+
+
+__all__ = ["CollisionWorld", "Contact", "check_world", "obstacle_objects", "robot_world"]

@@ -2,8 +2,10 @@
 
 ::
 
+    import manip
     from manip.workspace import compute_workspace
-    result = compute_workspace("puma560", samples=2_000_000, resolution=0.02, orientation_bins=100)
+    robot = manip.load("puma560")
+    result = compute_workspace(robot, samples=2_000_000, resolution=0.02, orientation_bins=100)
     result.volume, result.hull_volume, result.max_reach, result.dexterous_volume
     image, extent = result.cross_section("z", 0.0, "reachability")
 
@@ -11,20 +13,22 @@ How it works (each step in its module):
 
 * :mod:`~manip.workspace.sampling`: configurations inside the joint limits (numpy's uniform
   generator, or scipy's scrambled Sobol/Halton sequences), seeded, drawn chunk by chunk.
-* The batch kinematics (:func:`manip.kinematics.jacobians.poses_and_jacobians`, compiled C when a
-compiler
-  is there) gives the frame's pose and Jacobian per configuration, with no Python loop per
-  sample; optional filters drop self-colliding configurations (Pinocchio's batch collision
-  call on the robot's coal geometry) and those below a manipulability.
-* :mod:`~manip.workspace.grid`: each chunk is binned into dense grids sized in advance from a
-  reach bound and then dropped, so memory stays bounded whatever the sample count: the grids
-  (≈ 110 MB for the Panda at 2 cm) plus one chunk's arrays (≈ 15 MB at the default chunk); a
-  10 M-sample Panda map peaks at ≈ 130 MiB traced, result included. Both, and the sample
-  count, are checked against the limits of :mod:`manip.safety.budget` before the run starts.
+* The batch kinematics (:func:`manip.kinematics.jacobians.poses_and_jacobians`, compiled C when
+  a compiler is there) gives the frame's pose and Jacobian per configuration, with no Python
+  loop per sample; optional filters drop self-colliding configurations (the robot's
+  :class:`~manip.model.collision.CollisionWorld`, Pinocchio's batch collision call on its coal
+  geometry) and those below a manipulability.
+* :mod:`~manip.workspace.grid` and :mod:`~manip.workspace.accumulate`: each chunk is binned
+  into dense grids sized in advance from a reach bound and then dropped, so memory stays
+  bounded whatever the sample count: the grids (≈ 110 MB for the Panda at 2 cm) plus one
+  chunk's arrays (≈ 15 MB at the default chunk); a 10 M-sample Panda map peaks at ≈ 130 MiB
+  traced, result included. Both, and the sample count, are checked against the limits of
+  :mod:`manip.safety.budget` before the run starts.
 * :mod:`~manip.workspace.orientation`: equal-measure orientation bins (approach directions on
   the sphere, or SO(3)) for the reachability index.
-* :mod:`~manip.workspace.result`: the :class:`WorkspaceResult` with ``to_dict()`` (JSON) and
-  ``cross_section()``.
+* :mod:`~manip.workspace.options`: the :class:`WorkspaceOptions`; :mod:`~manip.workspace.compute`
+  runs them; :mod:`~manip.workspace.result`: the :class:`WorkspaceResult` with ``to_dict()``
+  (JSON) and ``cross_section()``.
 
 Planar arms (whose frame moves in the base XY plane) are measured in that plane: a pixel grid,
 an ``area`` in place of the volume.
@@ -32,13 +36,8 @@ an ``area`` in place of the volume.
 
 from __future__ import annotations
 
-from manip.workspace.compute import (
-    FINE_CELLS_LIMIT,
-    HISTOGRAM_BINS,
-    WorkspaceOptions,
-    chunk_bytes,
-    compute_workspace,
-)
+from manip.workspace.accumulate import HISTOGRAM_BINS
+from manip.workspace.compute import FINE_CELLS_LIMIT, chunk_bytes, compute_workspace
 from manip.workspace.grid import (
     Grid,
     face_boundary,
@@ -48,6 +47,7 @@ from manip.workspace.grid import (
     memory_estimate,
     reach_bound,
 )
+from manip.workspace.options import WorkspaceOptions
 from manip.workspace.orientation import (
     ORIENTATION_MODES,
     OrientationBins,

@@ -1,4 +1,11 @@
-"""``compute_workspace``: stream configurations through batch kinematics into dense grids."""
+"""``compute_workspace``: stream configurations through batch kinematics into dense grids.
+
+The run: draw configurations chunk by chunk (:mod:`~manip.workspace.sampling`), drop those in
+self-collision (the robot's :class:`~manip.model.collision.CollisionWorld`) or below a
+manipulability, push the rest through the batch kinematics, bin them
+(:mod:`~manip.workspace.accumulate`) and turn the grids into a
+:class:`~manip.workspace.result.WorkspaceResult`.
+"""
 
 from __future__ import annotations
 
@@ -6,42 +13,38 @@ import dataclasses
 import math
 import sys
 import time
-from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
 from manip.errors import InvalidInput
 from manip.kinematics.jacobians import TASK_ROWS
+from manip.model.collision import CollisionWorld, robot_world
 from manip.model.robot import Robot
-from manip.safety import current_limits, quote, require_count, require_memory
+from manip.safety import current_limits, require_count, require_memory
 from manip.safety.budget import format_count
 from manip.spatial import FloatArray
-from manip.validate import choice, flag, number
+from manip.workspace.accumulate import (
+    Accumulator,
+    Histogram,
+    chain_changes,
+    convergence_row,
+    hull_measure,
+)
 from manip.workspace.grid import (
     Grid,
-    cell_index,
-    check_resolution,
     face_boundary,
     grid_cells,
-    linear_index,
     make_grid,
     manipulability,
     memory_estimate,
     pool,
     reach_bound,
 )
-from manip.workspace.orientation import ORIENTATION_MODES, OrientationBins, orientation_bins
+from manip.workspace.options import WorkspaceOptions
+from manip.workspace.orientation import OrientationBins, orientation_bins
 from manip.workspace.result import Convergence, ConvergenceRow, WorkspaceResult
-from manip.workspace.sampling import (
-    DEFAULT_CHUNK,
-    check_count,
-    check_sampler,
-    chunk_sizes,
-    joint_limit_margin,
-    joint_space,
-    unit_stream,
-)
+from manip.workspace.sampling import chunk_sizes, joint_limit_margin, joint_space, unit_stream
 
 #: Largest r/2 occupancy grid (cells, one byte each) kept for the convergence table.
 FINE_CELLS_LIMIT = 96 * 2**20
@@ -51,246 +54,6 @@ FINE_CELLS_LIMIT = 96 * 2**20
 #: the analytic tests (spherical shell, annulus) hold the estimate to.
 ERROR_FACTOR_3D = 0.15
 ERROR_FACTOR_2D = 0.25
-
-#: Bins of the manipulability histogram.
-HISTOGRAM_BINS = 128
-
-
-@dataclass(frozen=True)
-class WorkspaceOptions:
-    """Settings of :func:`compute_workspace`.
-
-    Attributes:
-        samples: Configurations to draw.
-        resolution: Voxel edge [m] (pixel edge for planar arms).
-        seed: Seed of the sampler (and so of every number in the result).
-        sampler: ``"uniform"`` (numpy), ``"sobol"`` or ``"halton"`` (scipy's ``qmc``,
-            scrambled and seeded).
-        frame: Frame whose origin is sampled (the tool frame by default).
-        chunk: Configurations per chunk (bounds the working memory: ≈ 0.6 KB per
-            configuration of a 7-joint arm with manipulability, ≈ 10 MB at the default; chunks
-            of 8–16 k run fastest, their arrays staying in cache).
-        self_collision: Drop configurations in self-collision (the robot's collision model and
-            pairs, Pinocchio's batch ``computeCollisionsInParallel`` over a ``GeometryPool``,
-            one thread, stopping at a configuration's first collision). Measured: ≈ 140–200 k
-            configurations/s on the D-H arms' primitive proxies, ≈ 26 k/s on the Panda's meshes
-            (erd), so this filter, not the kinematics, sets the pace.
-        min_manipulability: Drop configurations whose manipulability (in ``task``) is below.
-        orientation_bins: Number of orientation bins; enables the reachability index.
-        orientation_mode: ``"approach"`` (the frame's z-axis on the sphere) or ``"so3"`` (full
-            orientation); planar arms always bin their in-plane angle. See
-            :mod:`manip.workspace.orientation`.
-        task: Task space of the manipulability (default
-            :func:`~manip.singularity.default_task`).
-        manipulability: Compute the manipulability (per-cell mean and maximum, histogram).
-            Off, only poses are evaluated (≈ 4× faster); ``min_manipulability`` needs it.
-        convergence: Build the convergence table.
-        progress: Progress bar on stderr (``None``: when stderr is a terminal and ``tqdm`` is
-            installed).
-        keep_points: Kept positions (and their configurations) returned for figures and
-            scenes: the first ones kept.
-    """
-
-    samples: int = 1_000_000
-    resolution: float = 0.02
-    seed: int = 0
-    sampler: str = "uniform"
-    frame: str | None = None
-    chunk: int = DEFAULT_CHUNK
-    self_collision: bool = False
-    min_manipulability: float | None = None
-    orientation_bins: int | None = None
-    orientation_mode: str = "approach"
-    task: str | None = None
-    manipulability: bool = True
-    convergence: bool = True
-    progress: bool | None = None
-    keep_points: int = 100_000
-
-    def __post_init__(self) -> None:
-        for name, minimum in (("samples", 1), ("seed", 0), ("chunk", 1), ("keep_points", 0)):
-            self._set(name, check_count(getattr(self, name), name, minimum=minimum))
-        if self.orientation_bins is not None:
-            self._set("orientation_bins", check_count(self.orientation_bins, "orientation_bins"))
-        self._set("resolution", check_resolution(self.resolution))
-        check_sampler(self.sampler)
-        if self.frame is not None and not isinstance(self.frame, str):
-            raise InvalidInput(f"frame must be a frame name or None, got {quote(self.frame)}")
-        for name in ("self_collision", "manipulability", "convergence"):
-            self._set(name, flag(getattr(self, name), name))
-        if self.progress is not None:
-            self._set("progress", flag(self.progress, "progress (or None)"))
-        choice(self.orientation_mode, "orientation_mode", ORIENTATION_MODES)
-        if self.task is not None:
-            choice(self.task, "task", tuple(TASK_ROWS))
-        if self.min_manipulability is not None:
-            self._set("min_manipulability", self._threshold())
-
-    def _set(self, name: str, value: Any) -> None:
-        object.__setattr__(self, name, value)
-
-    def _threshold(self) -> float:
-        """``min_manipulability`` as a float, checked."""
-        try:
-            value = number(self.min_manipulability, "min_manipulability", minimum=0.0)
-        except InvalidInput:
-            raise InvalidInput(
-                f"min_manipulability must be a non-negative number, "
-                f"got {quote(self.min_manipulability)}"
-            ) from None
-        if not self.manipulability:
-            raise InvalidInput("min_manipulability needs manipulability=True")
-        return value
-
-    def replace(self, **changes: Any) -> WorkspaceOptions:
-        """A copy with some fields changed.
-
-        Raises:
-            InvalidInput: an unknown field (the valid ones are listed) or a bad value.
-        """
-        names = [f.name for f in dataclasses.fields(self)]
-        unknown = [k for k in changes if k not in names]
-        if unknown:
-            raise InvalidInput(
-                f"unknown workspace option(s) {', '.join(unknown)} (valid: {', '.join(names)})"
-            )
-        return dataclasses.replace(self, **changes)
-
-
-class _Histogram:
-    """Streaming histogram on ``[0, hi)``, ``hi`` a power of two that doubles (bins merged in
-    pairs) as larger values arrive: the bins are exact and do not depend on the chunking."""
-
-    def __init__(self, bins: int = HISTOGRAM_BINS) -> None:
-        self.bins = bins
-        self.hi: float | None = None
-        self.counts = np.zeros(bins, dtype=np.int64)
-
-    def add(self, w: FloatArray) -> None:
-        if w.size == 0:
-            return
-        top = float(w.max())
-        if self.hi is None:  # a power of two, so the range never depends on the chunking
-            self.hi = 2.0 ** math.ceil(math.log2(top)) if top > 0 else 1.0
-        while top > self.hi:
-            merged = self.counts.reshape(-1, 2).sum(axis=1)
-            self.counts = np.concatenate([merged, np.zeros(self.bins // 2, dtype=np.int64)])
-            self.hi *= 2.0
-        idx = (w * (self.bins / self.hi)).astype(np.intp)
-        np.minimum(idx, self.bins - 1, out=idx)
-        self.counts += np.bincount(idx, minlength=self.bins)
-
-    def result(self) -> tuple[np.ndarray, FloatArray] | None:
-        if self.hi is None:
-            return None
-        return self.counts.copy(), np.linspace(0.0, self.hi, self.bins + 1)
-
-
-class _Accumulator:
-    """The dense per-cell state of one run."""
-
-    def __init__(
-        self,
-        grid: Grid,
-        fine: Grid | None,
-        bins: OrientationBins | None,
-        with_w: bool,
-        with_margin: bool,
-    ) -> None:
-        self.grid, self.fine, self.bins = grid, fine, bins
-        size = grid.size
-        self.counts = np.zeros(size, dtype=np.int64)
-        self.wsum = np.zeros(size) if with_w else None
-        self.wmax = np.zeros(size) if with_w else None
-        self.margin = np.full(size, -1.0) if with_margin else None
-        # One position per cell for the convex hull: the one farthest from the grid's centre,
-        # so the hull of the boundary cells' points approaches the hull of every sample.
-        self.rep = np.zeros((size, grid.dim), dtype=np.float32)
-        self.rep_d = np.full(size, -1.0)
-        self.centre = grid.origin + 0.5 * np.asarray(grid.shape) * grid.resolution
-        self.fine_occ = np.zeros(fine.size, dtype=bool) if fine is not None else None
-        self.flags = np.zeros(size * bins.n, dtype=bool) if bins is not None else None
-        self.reach = [math.inf, -math.inf]
-        self.lo = np.full(3, math.inf)
-        self.hi = np.full(3, -math.inf)
-
-    def add(
-        self,
-        T: FloatArray,
-        w: FloatArray | None,
-        margin: FloatArray | None,
-    ) -> None:
-        if T.shape[0] == 0:
-            return
-        p = T[:, :3, 3]
-        dim = self.grid.dim
-        for i in range(3):  # column by column: reducing the (m, 3) array is ≈ 4× slower
-            x = p[:, i]
-            self.lo[i] = min(self.lo[i], float(x.min()))
-            self.hi[i] = max(self.hi[i], float(x.max()))
-        pd = np.ascontiguousarray(p[:, :dim])
-        dist = np.sqrt(np.einsum("ij,ij->i", pd, pd))
-        self.reach[0] = min(self.reach[0], float(dist.min()))
-        self.reach[1] = max(self.reach[1], float(dist.max()))
-        if self.fine is not None:
-            fidx = cell_index(pd, self.fine)
-            assert self.fine_occ is not None
-            self.fine_occ[linear_index(fidx, self.fine.shape)] = True
-            lin = linear_index(fidx, self.grid.shape, shift=1)
-        else:
-            lin = linear_index(cell_index(pd, self.grid), self.grid.shape)
-        np.add.at(self.counts, lin, 1)
-        if w is not None and self.wsum is not None and self.wmax is not None:
-            np.add.at(self.wsum, lin, w)
-            np.maximum.at(self.wmax, lin, w)
-        if margin is not None and self.margin is not None:
-            np.maximum.at(self.margin, lin, margin)
-        far = pd - self.centre
-        far = np.einsum("ij,ij->i", far, far)
-        np.maximum.at(self.rep_d, lin, far)
-        hit = far >= self.rep_d[lin]
-        self.rep[lin[hit]] = pd[hit]
-        if self.bins is not None and self.flags is not None:
-            b = self.bins.index(T)
-            lin *= self.bins.n
-            lin += b
-            self.flags[lin] = True
-
-    def reached(self) -> np.ndarray | None:
-        """Orientation bins reached per cell (flat), or ``None``."""
-        if self.bins is None or self.flags is None:
-            return None
-        return np.count_nonzero(self.flags.reshape(self.grid.size, self.bins.n), axis=1)
-
-    def row(self, samples: int) -> ConvergenceRow:
-        occ = (self.counts > 0).reshape(self.grid.shape)
-        row = _row(occ, self.grid, samples, None)
-        reached = self.reached()
-        if reached is not None and self.bins is not None and row.occupied:
-            mean = float(reached.sum()) / (row.occupied * self.bins.n)
-            dex = int(np.count_nonzero(reached == self.bins.n))
-            row = dataclasses.replace(row, mean_index=mean, dexterous=dex)
-        return row
-
-
-def _row(occ: np.ndarray, grid: Grid, samples: int, previous: float | None) -> ConvergenceRow:
-    n = int(np.count_nonzero(occ))
-    nb = int(np.count_nonzero(face_boundary(occ))) if n else 0
-    volume = (n - 0.5 * nb) * grid.cell
-    change = None
-    if previous is not None and volume > 0:
-        change = (volume - previous) / volume
-    return ConvergenceRow(samples, grid.resolution, volume, n, nb, change)
-
-
-def _chain(rows: list[ConvergenceRow]) -> list[ConvergenceRow]:
-    """The rows with ``change`` filled in from the previous row."""
-    out: list[ConvergenceRow] = []
-    for r in rows:
-        prev = out[-1].volume if out else None
-        change = (r.volume - prev) / r.volume if prev is not None and r.volume > 0 else None
-        out.append(dataclasses.replace(r, change=change))
-    return out
 
 
 def _progress(show: bool | None, total: int, label: str) -> Any:
@@ -305,23 +68,11 @@ def _progress(show: bool | None, total: int, label: str) -> Any:
     return tqdm(total=total, unit="cfg", unit_scale=True, desc=label, file=sys.stderr, leave=False)
 
 
-def _hull(points: FloatArray) -> float:
-    """Convex-hull measure (area in 2-D, volume in 3-D); 0 for degenerate point sets."""
-    from scipy.spatial import ConvexHull, QhullError
-
-    if points.shape[0] <= points.shape[1]:
-        return 0.0
-    try:
-        return float(ConvexHull(points).volume)
-    except (QhullError, ValueError):
-        return 0.0
-
-
 def _versions() -> dict[str, str]:
     import pinocchio
     import scipy
 
-    from manip import __version__
+    from manip.version import __version__
 
     return {
         "manip": __version__,
@@ -329,6 +80,12 @@ def _versions() -> dict[str, str]:
         "scipy": scipy.__version__,
         "pinocchio": pinocchio.__version__,
     }
+
+
+def _self_collision_world(robot: Robot) -> CollisionWorld | None:
+    """The robot's collision world without obstacles, or ``None`` when it checks no pair."""
+    world = robot_world(robot)
+    return world if world.pairs > 0 else None
 
 
 def chunk_bytes(rows: int, nv: int) -> float:
@@ -368,16 +125,17 @@ def _check_budget(
 
 
 def compute_workspace(
-    robot: Robot | str, options: WorkspaceOptions | None = None, **overrides: Any
+    robot: Robot, options: WorkspaceOptions | None = None, **overrides: Any
 ) -> WorkspaceResult:
     """Sample the workspace of a frame: volume, extents, dexterity and per-voxel maps.
 
     Configurations are drawn in chunks (:mod:`manip.workspace.sampling`), optionally filtered
-    (self-collision, then minimum manipulability), and pushed through the batch kinematics
-    (:func:`manip.kinematics.jacobians.poses_and_jacobians`, or :func:`manip.kinematics.fk_batch`
-    without
-    manipulability). Each chunk is binned into dense grids sized beforehand from a reach bound
-    (:mod:`manip.workspace.grid`) and then dropped, so memory does not grow with ``samples``:
+    (self-collision in the robot's :class:`~manip.model.collision.CollisionWorld`, then minimum
+    manipulability), and pushed through the batch kinematics
+    (:func:`manip.kinematics.jacobians.poses_and_jacobians`, or
+    :func:`manip.kinematics.fk_batch` without manipulability). Each chunk is binned into dense
+    grids sized beforehand from a reach bound (:mod:`manip.workspace.grid`,
+    :mod:`manip.workspace.accumulate`) and then dropped, so memory does not grow with ``samples``:
     the grids (≈ 110 MB for the Panda at 2 cm) plus one chunk's arrays (measured: 10 M Panda
     samples at 2 cm peak at ≈ 130 MiB traced, the result's per-voxel maps included).
 
@@ -421,7 +179,7 @@ def compute_workspace(
       changes.
 
     Args:
-        robot: The robot (or a spec for :func:`manip.load`).
+        robot: The robot (:func:`manip.load` makes one from a name or a file).
         options: The settings (default :class:`WorkspaceOptions()`).
         **overrides: Fields of :class:`WorkspaceOptions` to change.
 
@@ -430,19 +188,23 @@ def compute_workspace(
         numbers.
 
     Raises:
-        InvalidInput: a bad option (named), or a joint that cannot be sampled.
+        InvalidInput: ``robot`` is not a Robot (a name is refused: load it first), a bad
+            option (named), or a joint that cannot be sampled.
         ResourceLimitExceeded: more samples or memory than the limits in force allow (the
             message gives the estimate and the limit).
         FrameNotFound: unknown frame.
     """
     from manip.kinematics import fk_batch
     from manip.kinematics.jacobians import poses_and_jacobians
-    from manip.model.robot import load
     from manip.singularity import default_task, is_planar
 
     start = time.perf_counter()
     timing = {"sampling": 0.0, "collision": 0.0, "kinematics": 0.0, "accumulate": 0.0}
-    robot = load(robot) if not isinstance(robot, Robot) else robot
+    if not isinstance(robot, Robot):
+        raise InvalidInput(
+            f"compute_workspace takes a Robot (manip.load(...) makes one), "
+            f"got {type(robot).__name__}"
+        )
     options = (options or WorkspaceOptions()).replace(**overrides)
     frame = options.frame or robot.tool_frame
     fid = robot.frame_id(frame)
@@ -467,14 +229,9 @@ def compute_workspace(
     ):
         fine = None  # the r/2 column of the convergence table is optional
     margin_on = bool(space.limited.any())
-    acc = _Accumulator(grid, fine, bins, options.manipulability, margin_on)
-    hist = _Histogram() if options.manipulability else None
-
-    pool_ = None
-    if options.self_collision and len(robot.collision_model.collisionPairs) > 0:
-        import pinocchio as pin
-
-        pool_ = pin.GeometryPool(robot.model, robot.collision_model, 1)
+    acc = Accumulator(grid, fine, bins, options.manipulability, margin_on)
+    hist = Histogram() if options.manipulability else None
+    world = _self_collision_world(robot) if options.self_collision else None
 
     n = options.samples
     marks = [max(1, n >> k) for k in (4, 3, 2, 1)] if options.convergence else []
@@ -497,13 +254,9 @@ def compute_workspace(
             Q = space.configurations(next(stream))
             t1 = time.perf_counter()
             timing["sampling"] += t1 - t0
-            if pool_ is not None:
-                import pinocchio as pin
-
-                hit = np.asarray(pin.computeCollisionsInParallel(1, pool_, Q.T, True), dtype=bool)
-                if hit.any():
-                    rejected["self_collision"] += int(hit.sum())
-                    Q = Q[~hit]
+            if world is not None:
+                Q, hits = world.collision_free(Q)
+                rejected["self_collision"] += hits
                 t0 = time.perf_counter()
                 timing["collision"] += t0 - t1
                 t1 = t0
@@ -548,16 +301,16 @@ def compute_workspace(
     n_occ = int(np.count_nonzero(occ))
     n_bnd = int(np.count_nonzero(boundary))
     measure = (n_occ - 0.5 * n_bnd) * grid.cell
-    hull = _hull(acc.rep[boundary.reshape(-1)].astype(float))
+    hull = hull_measure(acc.rep[boundary.reshape(-1)].astype(float))
 
     convergence = None
     if options.convergence:
-        by_samples = _chain(by_samples)
+        by_samples = chain_changes(by_samples)
         coarse = Grid(grid.origin, 2 * grid.resolution, tuple(s // 2 for s in grid.shape))
-        by_res = [_row(pool(occ, 2), coarse, n, None), by_samples[-1]]
+        by_res = [convergence_row(pool(occ, 2), coarse, n, None), by_samples[-1]]
         if fine is not None and acc.fine_occ is not None:
-            by_res.append(_row(acc.fine_occ.reshape(fine.shape), fine, n, None))
-        by_res = _chain(by_res)
+            by_res.append(convergence_row(acc.fine_occ.reshape(fine.shape), fine, n, None))
+        by_res = chain_changes(by_res)
         convergence = Convergence(
             by_samples=by_samples,
             by_resolution=by_res,

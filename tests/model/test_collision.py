@@ -6,10 +6,11 @@ import pickle
 
 import coal
 import numpy as np
+import pinocchio as pin
 import pytest
 
 from manip.errors import InvalidInput
-from manip.model.collision import CollisionWorld, robot_world
+from manip.model.collision import CollisionWorld, check_world, obstacle_objects, robot_world
 
 
 def _at(x, y, z):
@@ -69,3 +70,49 @@ def test_bad_obstacles_are_named(puma):
         robot_world(puma, "box")
     with pytest.raises(InvalidInput, match="expected 6 finite values"):
         robot_world(puma).in_collision([0, 0])
+
+
+def test_collision_free_drops_and_counts_the_batch_hits(puma):
+    world = robot_world(puma, [(coal.Box(0.3, 0.3, 0.3), _at(0.5, 0.2, 0.1))])
+    Q = puma.space.sample(np.random.default_rng(3), 2000)
+    free, dropped = world.collision_free(Q)
+    hit = world.in_collision_batch(Q)
+    np.testing.assert_array_equal(free, Q[~hit])
+    assert dropped == hit.sum() > 0
+    clear = robot_world(puma, self_collision=False)  # no pair: nothing dropped, nothing copied
+    same, none = clear.collision_free(Q)
+    assert same is Q and none == 0
+    with pytest.raises(InvalidInput, match="expected shape"):
+        world.collision_free(Q[:, :3])
+
+
+def test_obstacles_of_a_geometry_model_skip_the_robots_names(puma):
+    model = pin.GeometryModel()
+    for obj in puma.collision_model.geometryObjects:
+        model.addGeometryObject(obj)
+    model.addGeometryObject(pin.GeometryObject("lamp", 0, pin.SE3(_at(1, 1, 0)), coal.Sphere(0.1)))
+    table = pin.GeometryObject("table", 0, pin.SE3(_at(0.5, -0.4, 0.1)), coal.Box(0.4, 0.6, 0.2))
+    model.addGeometryObject(table)
+
+    class Holder:  # anything that carries a GeometryModel as ``geometry_model``
+        geometry_model = model
+
+    for given in (model, Holder()):
+        assert [g.name for g in robot_world(puma, given).obstacles] == ["lamp", "table"]
+    reserved = CollisionWorld(puma.model, puma.collision_model, model, reserved={"lamp"})
+    assert [g.name for g in reserved.obstacles] == ["table"]
+    more = reserved.with_obstacles([(coal.Sphere(0.1), _at(2, 0, 0))])
+    assert more.reserved == {"lamp"} and [g.name for g in more.obstacles] == [
+        "table",
+        "obstacle_0",
+    ]
+    assert [g.name for g in obstacle_objects(model, ["lamp", "base_link_0"])] == ["table"]
+
+
+def test_a_world_is_checked_against_its_robot(puma, planar2r):
+    world = robot_world(puma)
+    assert check_world(world, puma) is world
+    with pytest.raises(InvalidInput, match="world must be a CollisionWorld"):
+        check_world(puma.collision_model, puma)
+    with pytest.raises(InvalidInput, match="another model"):
+        check_world(robot_world(planar2r), puma)

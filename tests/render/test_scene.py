@@ -275,6 +275,30 @@ def test_obstacles_from_a_collision_world(puma):
         Scene(puma).add_obstacles([("box", T)])
 
 
+def test_a_scene_draws_what_its_collision_world_holds(puma):
+    from manip.model.collision import robot_world
+
+    T = np.eye(4)
+    T[:3, 3] = [0.5, -0.4, 0.1]
+    world = robot_world(puma, [(coal.Box(0.4, 0.6, 0.2), T)])
+    given = Scene(puma, world=world)
+    assert given.world is world and given.items == ["1 obstacle"]
+    added = Scene(puma).add_obstacles(world)
+    assert given.commands() == added.commands()  # the same drawing, the same commands
+    sphere = [(coal.Sphere(0.1), np.eye(4))]
+    more = given.add_obstacles(sphere)
+    assert len(more.world.obstacles) == 2 and len(world.obstacles) == 1  # worlds are immutable
+    assert more.world.in_collision(puma.configuration("zero"))  # the sphere at the base
+    again = Scene(puma, world=more.world)
+    boxes = [p for p in by_path(again.commands(), "set_object") if "/obstacles/" in p]
+    assert len(boxes) == 2
+    assert Scene(puma).add_obstacles().items == ["0 obstacles"]  # the robot's world: none
+    with pytest.raises(InvalidInput, match="world must be a CollisionWorld"):
+        Scene(puma, world=[(coal.Sphere(0.1), T)])
+    with pytest.raises(InvalidInput, match="another model"):
+        Scene(puma, world=robot_world(manip.load("planar2r")))
+
+
 def test_named_frames_and_camera(puma):
     q = puma.configuration("qn")
     scene = Scene(puma).add_configuration(q).add_frames(q, ["link3", "tool"], length=0.05)

@@ -26,6 +26,7 @@ import manip
 from manip.description import catalog
 from manip.description.dh import DHLink, DHTable, tool_from_xyz_rpy
 from manip.errors import InvalidInput, ResourceLimitExceeded
+from manip.model.collision import robot_world
 from manip.safety import resource_limits
 from manip.singularity import batch_measures
 from manip.workspace import (
@@ -353,6 +354,7 @@ def test_self_collision_filter(puma):
         [pin.computeCollisions(wide.model, data, wide.collision_model, geom, q, True) for q in Q]
     )
     assert hits.sum() == dropped
+    assert robot_world(wide).collision_free(Q)[1] == dropped  # the one collision world's answer
     assert hits[np.abs(Q[:, 4]) > math.radians(110)].mean() > 0.99
     lower, upper = np.array(table.lower), np.array(table.upper)
     within = np.all(  # inside Unimation's stops (modulo a turn)
@@ -392,8 +394,9 @@ def test_planar3r_reachability_index():
     dexterous workspace is |p| ≤ 0.05 or 0.25 ≤ |p| ≤ 0.55. Beyond |p| ≈ 0.586 the unreachable
     arc is wider than 90°, so it contains a whole 45° bin."""
     r = 0.03
+    robot = manip.load("planar3r")
     w = compute_workspace(
-        "planar3r", samples=500_000, resolution=r, orientation_bins=8, manipulability=False, **QUIET
+        robot, samples=500_000, resolution=r, orientation_bins=8, manipulability=False, **QUIET
     )
     assert w.orientation_bins == 8 and w.planar
     centres = w.voxel_centres(np.ones(w.grid.shape, dtype=bool)).reshape(*w.grid.shape, 2)
@@ -408,7 +411,7 @@ def test_planar3r_reachability_index():
     # The dexterous area converges to the analytic one from above as the bins get finer.
     exact = math.pi * (0.55**2 - 0.25**2 + 0.05**2)
     fine = compute_workspace(
-        "planar3r",
+        robot,
         samples=1_000_000,
         resolution=r,
         orientation_bins=32,
@@ -515,9 +518,17 @@ def test_bad_input_elsewhere(two_link):
     with pytest.raises(manip.FrameNotFound):
         compute_workspace(two_link, samples=10, frame="nowhere")
     with pytest.raises(ResourceLimitExceeded, match="GiB of memory, over the limit of 4 GiB"):
-        compute_workspace("erd:panda", samples=10, resolution=0.001)
+        compute_workspace(manip.load("erd:panda"), samples=10, resolution=0.001)
     with pytest.raises(InvalidInput, match="needs manipulability=True"):
         WorkspaceOptions(min_manipulability=0.1, manipulability=False)
+
+
+@pytest.mark.parametrize("robot", ["puma560", b"puma560", None, 6])
+def test_only_a_robot_is_analysed(robot):
+    """A name is refused, not loaded: only the loader turns a spec into a Robot."""
+    with pytest.raises(InvalidInput, match="compute_workspace takes a Robot") as info:
+        compute_workspace(robot, samples=10, **QUIET)
+    assert type(robot).__name__ in str(info.value)
 
 
 def test_figures(puma, two_link, tmp_path):

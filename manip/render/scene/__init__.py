@@ -19,10 +19,17 @@ and :meth:`Scene.save` writes them, with the viewer the ``meshcat`` package ship
 file that opens from disk with no server and no network. :meth:`Scene.show` sends the same
 commands to a live MeshCat viewer instead.
 
-Measured (2 cores, headless Chromium with software WebGL): ``puma560`` with 100 000 workspace
-points is a 2.6 MB file, written in 0.2 s and drawn ≈ 1.3 s after the page opens; ``erd:panda``
-with its meshes (10.5 MB of COLLADA, read into 6.9 MB of triangle buffers, gzip-compressed in
-the page) is 4.0 MB, written in 0.6 s and drawn after ≈ 1.2 s.
+A ``puma560`` scene with 100 000 workspace points is a 2.6 MB file; ``erd:panda`` with its
+meshes (10.5 MB of COLLADA, read into 6.9 MB of triangle buffers, gzip-compressed in the page)
+is 4.0 MB.
+
+The :class:`Scene` is cut by concept: :mod:`~manip.render.scene.canvas` (the recorded commands
+and the drawing state), :mod:`~manip.render.scene.arms`, :mod:`~manip.render.scene.points`,
+:mod:`~manip.render.scene.singularity`, :mod:`~manip.render.scene.animation`,
+:mod:`~manip.render.scene.obstacles` (what a :class:`~manip.model.collision.CollisionWorld`
+holds, drawn) and :mod:`~manip.render.scene.page` (camera and output); meshes and primitives
+are lowered by :mod:`~manip.render.scene.geometry` and :mod:`~manip.render.scene.collada`, the
+page written by :mod:`~manip.render.scene.recording`.
 
 The command line: ``manip scene ROBOT [--q Q…] [--deg] [--workspace N] [--ellipsoids]
 [--trajectory FILE] -o FILE.html`` (:mod:`manip.cli.scene`).
@@ -37,10 +44,10 @@ from manip.render.scene.options import COLOR_BY, CUTS, DRAWABLE_TASKS
 #: Loaded on first use: meshcat (and its IPython and zmq imports) costs ≈ 0.4 s, which the
 #: command line's parser, building every subcommand, should not pay.
 _LAZY = {
-    "Legend": "scene",
+    "Legend": "canvas",
     "Scene": "scene",
-    "load_trajectory_file": "scene",
-    "trajectory_samples": "scene",
+    "load_trajectory_file": "animation",
+    "trajectory_samples": "animation",
     "Recorder": "recording",
     "read_scene_commands": "recording",
     "scene_html": "recording",

@@ -19,7 +19,7 @@ import base64
 import gzip
 import html
 import struct
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -213,7 +213,7 @@ _PAGE = """<!DOCTYPE html>
 
 
 def scene_html(
-    commands: list[Mapping[str, Any]],
+    commands: Sequence[Mapping[str, Any]],
     *,
     title: str,
     info_html: str,
@@ -230,7 +230,7 @@ def scene_html(
     Returns:
         The page's text.
     """
-    from manip import __version__
+    from manip.version import __version__
 
     stream = pack_commands(commands)
     if compress:
