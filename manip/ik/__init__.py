@@ -340,9 +340,9 @@ def solve_batch(
     fid, name, _ = _prepare(robot, frame, None)
     fast = _fast_options(options)
     retries = integer(retries, "retries", minimum=0)
-    seeds = 2.0 ** min(retries + 1, 1000) - 1.0  # one target's worst case: 1 + 2 + … + 2^retries
+    worst = 2.0 ** min(retries + 1, 1000) - 1.0  # one target's worst case: 1 + 2 + … + 2^retries
     require_count(
-        seeds * (fast.max_iter + 1), f"IK iterations of one target after {retries} retry rounds"
+        worst * (fast.max_iter + 1), f"IK iterations of one target after {retries} retry rounds"
     )
     n = Ts.shape[0]
     require_memory(n * (RESULT_BYTES + 8.0 * (3 * robot.nq + 8)), f"{n:,} IK results")

@@ -46,6 +46,7 @@ from numpy.typing import ArrayLike
 from manip.errors import InvalidInput
 from manip.ik.numeric import random_starts
 from manip.ik.result import TOL_ORIENTATION, TOL_POSITION, IKResult, check_target
+from manip.model.context import CacheSlot
 from manip.model.robot import Robot
 from manip.safety import quote, require_count
 from manip.spatial import FloatArray
@@ -210,13 +211,16 @@ def solve_constrained(
     if cone is not None and not (0 < number(cone, "cone half-angle [rad]") < math.pi):
         raise InvalidInput(f"cone half-angle must be in (0, π) rad, got {quote(cone)}")
     unit_axis = unit_direction = None
-    if axis is not None:
+    axis_key: tuple[float, float, float] | None = None  # the axis in the NLP's structure
+    if axis is not None and direction is not None:  # both or neither (checked above)
         unit_axis = _vector(axis, 3, "axis")
         unit_direction = _vector(direction, 3, "direction")
         if np.linalg.norm(unit_axis) == 0 or np.linalg.norm(unit_direction) == 0:
             raise InvalidInput("axis and direction must be non-zero")
         unit_axis = unit_axis / np.linalg.norm(unit_axis)
         unit_direction = unit_direction / np.linalg.norm(unit_direction)
+        x, y, z = (float(v) for v in unit_axis)
+        axis_key = (x, y, z)
     box = None
     if position_box is not None:
         lo, hi = (_vector(v, 3, "position_box") for v in pair(position_box, "position_box"))
@@ -245,7 +249,7 @@ def solve_constrained(
         frame=frame_name,
         position=want_position,
         orientation=want_orientation,
-        axis=None if unit_axis is None else tuple(float(v) for v in unit_axis),
+        axis=axis_key,
         cone=cone,
         box=box is not None,
         sphere=sphere is not None,
@@ -275,12 +279,14 @@ def solve_constrained(
     reason = ""
     success = False
     closest = _solver(robot, sym, problem, user, phase="closest")
-    seeded = T is not None and problem.axis is None and fast_seed
+    seed_target = T if problem.axis is None and fast_seed else None
     while True:
-        if seeded:
+        if seed_target is not None:
             # A pose (or position) target: the fast DLS kernel brings the start onto it in
             # microseconds; IPOPT then only has to meet the constraints and the posture.
-            q = _fast_seed(robot, T, fid, start, position_only, tol_position, tol_orientation)
+            q = _fast_seed(
+                robot, seed_target, fid, start, position_only, tol_position, tol_orientation
+            )
         else:
             # Least squares brings the start near the target; the exact phase then meets the
             # task as constraints (and minimises the posture) in a few Newton steps.
@@ -381,6 +387,15 @@ class _NLP:
     parameters: list[str]
     lbg: Callable[[dict[str, Any]], FloatArray]
     ubg: Callable[[dict[str, Any]], FloatArray]
+    pack: Callable[[dict[str, Any]], FloatArray]
+
+
+#: The IPOPT solver of a problem structure and phase in ``robot.cache``, by
+#: ``(problem, phase)``.
+NLP_SOLVER: CacheSlot[_NLP] = CacheSlot("ik.constrained.nlp")
+
+#: One row of the NLP: ``(g(q), lower, upper)``.
+_Row = tuple[ca.SX, ca.DM | ca.SX, ca.DM | ca.SX]
 
 
 _SIZES = {
@@ -413,9 +428,13 @@ def _solver(robot: Robot, sym: Any, problem: _Problem, user: list[Any], phase: s
     constraints. ``phase="closest"``: minimise the task residual subject to the regions and user
     constraints (for targets the exact phase cannot meet).
     """
-    key = ("manip.ik.constrained", problem, phase)
-    if key in robot.cache:
-        return robot.cache[key]
+    return robot.cache.get_or_build(
+        NLP_SOLVER(problem, phase), lambda: _build_solver(robot, sym, problem, user, phase)
+    )
+
+
+def _build_solver(robot: Robot, sym: Any, problem: _Problem, user: list[Any], phase: str) -> _NLP:
+    """The IPOPT solver of :func:`_solver`, built."""
     q = sym.q
     nq = robot.nq
     P = {name: ca.SX.sym(name, size) for name, size in _SIZES.items()}
@@ -425,7 +444,7 @@ def _solver(robot: Robot, sym: Any, problem: _Problem, user: list[Any], phase: s
     R, p = sym.frame_pose(problem.frame)
     zero3 = ca.DM.zeros(3)
     residual_terms = []  # least-squares phase
-    equalities = []  # exact phase: (g, lower, upper)
+    equalities: list[_Row] = []  # exact phase
     if problem.position:
         dp = p - P["p"]
         residual_terms.append(ca.dot(dp, dp))
@@ -441,7 +460,7 @@ def _solver(robot: Robot, sym: Any, problem: _Problem, user: list[Any], phase: s
             )
         )
         equalities.append((ca.trace(E), ca.DM(1.0), ca.DM(3.0 + 1e-9)))
-    constraints = []  # both phases
+    constraints: list[_Row] = []  # both phases
     if problem.axis is not None:
         a = ca.mtimes(R, ca.DM(problem.axis))
         cosine = ca.dot(a, P["d"])
@@ -496,10 +515,7 @@ def _solver(robot: Robot, sym: Any, problem: _Problem, user: list[Any], phase: s
     def ubg(numbers: dict[str, Any]) -> FloatArray:
         return np.asarray(bounds(pack(numbers))[1]).reshape(-1)
 
-    nlp = _NLP(solver, names, lbg, ubg)
-    nlp.pack = pack  # type: ignore[attr-defined]
-    robot.cache[key] = nlp
-    return nlp
+    return _NLP(solver, names, lbg, ubg, pack)
 
 
 def _run(
@@ -509,7 +525,7 @@ def _run(
     upper = np.where(np.isfinite(robot.upper), robot.upper, 1e20)
     sol = nlp.solver(
         x0=np.clip(start, lower, upper),
-        p=nlp.pack(numbers),  # type: ignore[attr-defined]
+        p=nlp.pack(numbers),
         lbx=lower,
         ubx=upper,
         lbg=nlp.lbg(numbers),

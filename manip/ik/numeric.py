@@ -19,10 +19,17 @@ import pinocchio as pin
 
 from manip.errors import InvalidInput
 from manip.ik.result import TOL_ORIENTATION, TOL_POSITION, IKResult, pose_errors
+from manip.model.context import CacheSlot
 from manip.model.robot import Robot
 from manip.safety import quote, require_count, require_memory
 from manip.spatial import FloatArray
 from manip.validate import fits, flag, integer, positive
+
+#: ``(lower, upper)`` of :func:`sampling_bounds` in ``robot.cache``.
+SAMPLING_BOUNDS: CacheSlot[tuple[FloatArray, FloatArray]] = CacheSlot("ik.sampling_bounds")
+
+#: The read-only random starts of :func:`seed_table`, by ``(seed, n)``.
+SEED_TABLE: CacheSlot[FloatArray] = CacheSlot("ik.seed_table")
 
 
 @dataclass(frozen=True)
@@ -92,12 +99,13 @@ class FastOptions:
 
 def sampling_bounds(robot: Robot) -> tuple[FloatArray, FloatArray]:
     """Finite bounds to draw random starts in: the limits, [−π, π] where a limit is missing."""
-    key = "manip.ik.sampling_bounds"
-    if key not in robot.cache:
+
+    def build() -> tuple[FloatArray, FloatArray]:
         lower = np.where(np.isfinite(robot.lower), robot.lower, -math.pi)
         upper = np.where(np.isfinite(robot.upper), robot.upper, math.pi)
-        robot.cache[key] = (lower, upper)
-    return robot.cache[key]
+        return lower, upper
+
+    return robot.cache.get_or_build(SAMPLING_BOUNDS(), build)
 
 
 def random_starts(robot: Robot, rng: np.random.Generator, n: int) -> FloatArray:
@@ -150,13 +158,13 @@ def seed_table(robot: Robot, seed: int, n: int) -> FloatArray:
     """``n`` random starts inside the limits for a seed, drawn once and kept in the robot's
     cache: every target solved with that seed restarts from the same configurations (so a run
     repeats exactly, and no generator is created per target)."""
-    key = ("manip.ik.seed_table", seed, n)
-    table = robot.cache.get(key)
-    if table is None:
+
+    def build() -> FloatArray:
         table = random_starts(robot, np.random.default_rng(seed), n)
         table.flags.writeable = False
-        robot.cache[key] = table
-    return table
+        return table
+
+    return robot.cache.get_or_build(SEED_TABLE(seed, n), build)
 
 
 def solve_fast(

@@ -18,6 +18,7 @@ from manip.errors import CompilationFailed, CompilerNotFound, InvalidInput
 from manip.ik import fast as K
 from manip.ik.fast import build
 from manip.ik.fast.solver import solver_for
+from manip.model.context import KernelCache
 from manip.model.robot import Robot, load
 
 HAS_CC = toolchain.find_compiler() is not None
@@ -481,7 +482,7 @@ def test_no_compiler_auto_uses_numpy_and_compiled_raises(robots, monkeypatch):
     rng = np.random.default_rng(4)
     targets, q0 = fk(model, fid, random_q(model, 10, rng)), random_q(model, 10, rng)
     monkeypatch.setattr(toolchain, "find_compiler", lambda: None)
-    cache: dict = {}
+    cache = KernelCache()
     kw = dict(cache=cache, lower=robot.lower, upper=robot.upper)
     with warnings.catch_warnings():
         warnings.simplefilter("error")
@@ -495,7 +496,7 @@ def test_no_compiler_auto_uses_numpy_and_compiled_raises(robots, monkeypatch):
 def test_cc_naming_a_missing_program_falls_back(robots, monkeypatch):
     robot = get(robots, "planar3r")
     monkeypatch.setenv("CC", "/nonexistent/bin/cc")
-    cache: dict = {}
+    cache = KernelCache()
     rng = np.random.default_rng(5)
     model, fid = robot.model, robot.frame_id()
     res = K.dls_batch(
@@ -521,7 +522,7 @@ def test_a_library_failing_verification_is_never_used(robots, monkeypatch, tmp_p
         return "disagrees (simulated)"
 
     monkeypatch.setattr(build, "verify_library", wrong)
-    cache: dict = {}
+    cache = KernelCache()
     rng = np.random.default_rng(6)
     targets, q0 = fk(model, fid, random_q(model, 4, rng)), random_q(model, 4, rng)
     kw = dict(cache=cache, lower=robot.lower, upper=robot.upper)
@@ -530,7 +531,7 @@ def test_a_library_failing_verification_is_never_used(robots, monkeypatch, tmp_p
     assert len(checked) == len(build.C_FLAGS)  # every flag set was tried
     assert K.dls_batch(model, fid, targets, q0, **kw).backend == "numpy"
     with pytest.raises(CompilationFailed, match="simulated"):  # remembered, also for a new cache
-        K.dls_batch(model, fid, targets, q0, backend="compiled", **{**kw, "cache": {}})
+        K.dls_batch(model, fid, targets, q0, backend="compiled", **{**kw, "cache": KernelCache()})
     assert len(checked) == len(build.C_FLAGS)  # and not built again
     assert not list((tmp_path / "ik_kernel").glob("*.so"))
 
@@ -561,7 +562,7 @@ def test_a_frame_behind_an_unsupported_joint_is_refused_clearly():
     model.addFrame(pin.Frame("tool", ball, pin.SE3(np.eye(3), np.ones(3)), pin.FrameType.OP_FRAME))
     fid = model.getFrameId("tool")
     q0 = np.array([[0.0, 0.0, 0.0, 1.0]])
-    kw = dict(cache={}, lower=-np.ones(4), upper=np.ones(4))
+    kw = dict(cache=KernelCache(), lower=-np.ones(4), upper=np.ones(4))
     with pytest.raises(InvalidInput, match="Spherical"):
         K.dls_batch(model, fid, np.eye(4)[None], q0, **kw)
     with pytest.raises(InvalidInput, match="Spherical"):

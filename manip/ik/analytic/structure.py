@@ -11,6 +11,7 @@ import numpy as np
 from manip.description.dh import DHTable
 from manip.ik.analytic.elementary import inverse_transform
 from manip.kinematics import fk
+from manip.model.context import CacheSlot
 from manip.model.robot import Robot
 from manip.safety import quote
 from manip.spatial import FloatArray
@@ -18,7 +19,8 @@ from manip.spatial import FloatArray
 __all__ = [
     "ANALYTIC_KINDS",
     "STRUCTURE_TOL",
-    "CACHE_KEY",
+    "STRUCTURE",
+    "FRAME_OFFSET",
     "Structure",
     "detect_structure",
     "robot_structure",
@@ -34,9 +36,6 @@ ANALYTIC_KINDS: tuple[str, ...] = ("pieper", "stanford", "planar2r", "planar3r")
 #: D-H lengths [m] and sines of twists below this count as zero when the structure is detected.
 STRUCTURE_TOL = 1e-12
 
-#: Key of the detected structure in ``robot.cache``.
-CACHE_KEY = "manip.ik.analytic"
-
 
 @dataclass(frozen=True)
 class Structure:
@@ -51,6 +50,13 @@ class Structure:
     kind: str | None
     reason: str
     table: DHTable | None = None
+
+
+#: The detected structure in ``robot.cache``, with the table it was detected from.
+STRUCTURE: CacheSlot[tuple[DHTable | None, Structure]] = CacheSlot("ik.analytic.structure")
+
+#: ``^N_F T`` of a frame (or ``None``: it moves relative to {N}), by (frame name, ``id(table)``).
+FRAME_OFFSET: CacheSlot[FloatArray | None] = CacheSlot("ik.analytic.frame_offset")
 
 
 def detect_structure(table: DHTable | None) -> Structure:
@@ -117,11 +123,11 @@ def detect_structure(table: DHTable | None) -> Structure:
 
 def robot_structure(robot: Robot) -> Structure:
     """:func:`detect_structure` of ``robot.dh``, cached in ``robot.cache``."""
-    cached = robot.cache.get(CACHE_KEY)
+    cached = robot.cache.get(STRUCTURE())
     if cached is not None and cached[0] is robot.dh:
         return cached[1]
     structure = detect_structure(robot.dh)
-    robot.cache[CACHE_KEY] = (robot.dh, structure)
+    robot.cache.put(STRUCTURE(), (robot.dh, structure))
     return structure
 
 
@@ -131,17 +137,15 @@ def frame_offset(robot: Robot, table: DHTable, frame: str | None) -> FloatArray 
     Returns ``None`` when the frame moves relative to {N} (it hangs on an earlier link).
     """
     fid = robot.frame_id(frame)
-    key = (CACHE_KEY, "frame", robot.model.frames[fid].name, id(table))
-    if key in robot.cache:
-        return robot.cache[key]
-    offset = None
-    if int(robot.model.frames[fid].parentJoint) == robot.model.njoints - 1:
+    name = robot.model.frames[fid].name
+
+    def build() -> FloatArray | None:
+        if int(robot.model.frames[fid].parentJoint) != robot.model.njoints - 1:
+            return None
         q = np.clip(np.zeros(robot.nq), robot.lower, robot.upper)
-        offset = inverse_transform(table.frames(q)[-1]) @ fk(
-            robot, q, robot.model.frames[fid].name, limits="ignore"
-        )
-    robot.cache[key] = offset
-    return offset
+        return inverse_transform(table.frames(q)[-1]) @ fk(robot, q, name, limits="ignore")
+
+    return robot.cache.get_or_build(FRAME_OFFSET(name, id(table)), build)
 
 
 def analytic_kind(robot: Robot, frame: str | None = None) -> str | None:

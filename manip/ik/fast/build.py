@@ -32,6 +32,7 @@ from manip.ik.fast.options import (
 )
 from manip.ik.fast.plan import Plan
 from manip.kinematics.batch import fk_batch
+from manip.model.context import KernelCache
 from manip.spatial import FloatArray
 
 __all__ = [
@@ -158,7 +159,10 @@ def verify_library(library: Library, model: pin.Model, frame_id: int, plan: Plan
     lo, hi = _finite_box(model, plan)
     Q0 = _unit_pairs(plan, rng.uniform(lo, hi, size=(n, model.nq)))
     Tt = fk_batch(
-        model, frame_id, _unit_pairs(plan, rng.uniform(lo, hi, (n, model.nq))), cache={}
+        model,
+        frame_id,
+        _unit_pairs(plan, rng.uniform(lo, hi, (n, model.nq))),
+        cache=KernelCache(),
     )
     for m in (6, 3):
         opt = Options(m, DEFAULT_WEIGHTS, lo, hi, 6, 1e-9, 1e-9, LAMBDA0, LAMBDA_SCALE)
@@ -171,7 +175,9 @@ def verify_library(library: Library, model: pin.Model, frame_id: int, plan: Plan
             return f"the kernel rejected valid rows (code {code})"
         Qn = Q0.copy()
         prepare_rows(plan, Tt, Qn, opt)
-        Qn, pos, ang, iters, status = solve_numpy(model, frame_id, {}, plan, Tt, Qn, opt, None)
+        Qn, pos, ang, iters, status = solve_numpy(
+            model, frame_id, KernelCache(), plan, Tt, Qn, opt, None
+        )
         same_path = np.array_equal(stats[:, 2], iters) and np.array_equal(stats[:, 3], status)
         if not same_path or not np.allclose(Qc, Qn, rtol=0, atol=1e-9):
             return f"LM iteration ({'position' if m == 3 else 'pose'}) disagrees with numpy"

@@ -4,8 +4,6 @@ the rows still running, with the C kernel's Cholesky solve, clamping loop and in
 
 from __future__ import annotations
 
-from typing import Any
-
 import numpy as np
 import pinocchio as pin
 
@@ -14,6 +12,7 @@ from manip.ik.fast.options import LAMBDA_MAX, LAMBDA_MIN, Options
 from manip.ik.fast.plan import Plan, limited_velocities
 from manip.ik.fast.result import CONVERGED, GROUP_SOLVED, MAX_ITER, STALLED
 from manip.kinematics.batch import jacobian_batch
+from manip.model.context import KernelCache
 from manip.spatial import FloatArray
 
 __all__ = ["task_errors", "cholesky_solve", "integrate", "damped_step", "solve_numpy"]
@@ -161,7 +160,7 @@ def damped_step(
 def solve_numpy(
     model: pin.Model,
     frame_id: int,
-    cache: dict[Any, Any],
+    cache: KernelCache,
     plan: Plan,
     Tt: FloatArray,
     Q: FloatArray,
@@ -173,7 +172,8 @@ def solve_numpy(
     Args:
         model: The Pinocchio model.
         frame_id: The frame.
-        cache: Per-process cache dict (``robot.cache``) for the batch Jacobian evaluators.
+        cache: The per-process kernel cache (``robot.cache``) for the batch Jacobian
+            evaluators.
         plan: The frame's plan.
         Tt: Targets ``(N, 4, 4)`` (checked: :func:`~manip.ik.fast.options.prepare_rows`).
         Q: Projected starts ``(N, nq)``, modified in place.

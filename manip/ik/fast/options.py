@@ -214,7 +214,7 @@ def prepare_rows(plan: Plan, Tt: FloatArray, Q: FloatArray, opt: Options) -> Non
     """
     n = Tt.shape[0]
     bad = np.zeros(n, dtype=np.int64)  # problem per row, 0 = fine
-    finite = np.isfinite(Tt).all(axis=(1, 2))
+    finite = np.asarray(np.isfinite(Tt).all(axis=(1, 2)))  # (N,): the stubs allow a scalar
     R = Tt[:, :3, :3]
     with np.errstate(invalid="ignore"):
         off = np.abs(R @ R.transpose(0, 2, 1) - np.eye(3)).max(axis=(1, 2), initial=0.0)

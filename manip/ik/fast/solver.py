@@ -28,12 +28,14 @@ from manip.ik.fast.options import (
 from manip.ik.fast.plan import Plan, make_plan
 from manip.ik.fast.result import CONVERGED, DLSBatchResult
 from manip.kinematics.batch import check_frame
+from manip.model.context import CacheSlot, KernelCache
 from manip.safety import quote, require_count, require_memory
 from manip.spatial import FloatArray
 from manip.validate import fits
 
 __all__ = [
     "BACKENDS",
+    "SOLVER",
     "Solver",
     "solver_for",
     "compiled_available",
@@ -90,26 +92,30 @@ class Solver:
         return self.library
 
 
-def solver_for(model: pin.Model, frame_id: int, cache: dict[Any, Any]) -> Solver:
+#: The :class:`Solver` of a frame in ``robot.cache``, by ``(id(model), frame_id)``.
+SOLVER: CacheSlot[Solver] = CacheSlot("ik.fast.solver")
+
+
+def solver_for(model: pin.Model, frame_id: int, cache: KernelCache) -> Solver:
     """The :class:`Solver` of a frame, cached in ``cache`` (``robot.cache``) per model object
     and frame (``frame_id`` is not checked here: see
     :func:`manip.kinematics.batch.check_frame`)."""
-    key = ("manip.ik.fast", id(model), frame_id)
+    key = SOLVER(id(model), frame_id)
     solver = cache.get(key)
-    if isinstance(solver, Solver) and solver.model is model:
+    if solver is not None and solver.model is model:
         return solver
     solver = Solver(model, frame_id, make_plan(model, frame_id))
-    cache[key] = solver
+    cache.put(key, solver)
     return solver
 
 
-def compiled_available(model: pin.Model, frame_id: int, *, cache: dict[Any, Any]) -> bool:
+def compiled_available(model: pin.Model, frame_id: int, *, cache: KernelCache) -> bool:
     """Whether :func:`dls_batch` can run compiled code for this frame (compiling it if needed).
 
     Args:
         model: The Pinocchio model.
         frame_id: Index in ``model.frames``.
-        cache: Per-process cache dict (``robot.cache``).
+        cache: The per-process kernel cache (``robot.cache``).
     """
     solver = solver_for(model, check_frame(model, frame_id), cache)
     try:
@@ -128,7 +134,7 @@ def row_bytes(nv: int, compiled: bool) -> float:
 
 
 def batch_bytes(
-    model: pin.Model, frame_id: int, rows: float, *, cache: dict[Any, Any], backend: str = "auto"
+    model: pin.Model, frame_id: int, rows: float, *, cache: KernelCache, backend: str = "auto"
 ) -> float:
     """Bytes :func:`dls_batch` takes for ``rows`` rows on the backend it will run (``"auto"``:
     the compiled one when it builds, which this may trigger)."""
@@ -154,7 +160,7 @@ def dls_batch(
     targets: ArrayLike,
     q0: ArrayLike,
     *,
-    cache: dict[Any, Any],
+    cache: KernelCache,
     lower: ArrayLike,
     upper: ArrayLike,
     position_only: bool = False,
@@ -180,8 +186,8 @@ def dls_batch(
         targets: Poses ``T_world_frame`` to reach, shape ``(N, 4, 4)`` [m] (proper rotations).
         q0: Start configurations, shape ``(N, nq)`` [rad] / [m]; projected into the limits
             first, ``(cos θ, sin θ)`` pairs of continuous and planar joints normalised.
-        cache: A dict kept for the process (``robot.cache``): the traced chain, the batch FK
-            evaluators and the loaded kernel.
+        cache: The per-process :class:`~manip.model.context.KernelCache` (``robot.cache``):
+            the traced chain, the batch FK evaluators and the loaded kernel.
         lower: Lower joint limits, shape ``(nq,)`` [rad] / [m] (``-inf`` allowed; ignored for
             the coordinates of joints with ``nq != nv``: continuous and planar joints).
         upper: Upper joint limits, shape ``(nq,)``, ``upper >= lower``.
