@@ -146,7 +146,7 @@ def pool(occupied: np.ndarray, factor: int = 2) -> np.ndarray:
     shape = []
     for n in occupied.shape:
         shape += [n // factor, factor]
-    return occupied.reshape(shape).any(axis=tuple(range(1, 2 * occupied.ndim, 2)))
+    return np.asarray(occupied.reshape(shape).any(axis=tuple(range(1, 2 * occupied.ndim, 2))))
 
 
 #: Configurations per block of :func:`manipulability` (arrays of 64 KiB stay in cache).

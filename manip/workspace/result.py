@@ -300,9 +300,9 @@ class WorkspaceResult:
         if not (0 <= k < g.shape[a]):
             lo, hi = g.origin[a], g.origin[a] + g.shape[a] * g.resolution
             raise InvalidInput(f"{axis} = {value:g} m is outside the grid ({lo:.4g} … {hi:.4g} m)")
-        keep = tuple(i for i in range(3) if i != a)
+        first, second = (d for d in range(3) if d != a)
         image = np.take(np.asarray(data), k, axis=a).T
-        return image, self._extent(keep)
+        return image, self._extent((first, second))
 
     def _extent(self, axes: tuple[int, int]) -> tuple[float, float, float, float]:
         g = self.grid

@@ -23,6 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from manip.errors import InvalidInput
+from manip.model.context import CacheSlot
 from manip.model.robot import Robot
 from manip.safety import quote, require_count, require_memory
 from manip.spatial import FloatArray
@@ -80,15 +81,21 @@ class JointSpace:
         return Q
 
 
+#: The :class:`JointSpace` of a robot, in ``robot.cache``.
+JOINT_SPACE: CacheSlot[JointSpace] = CacheSlot("workspace.joint_space")
+
+
 def joint_space(robot: Robot) -> JointSpace:
     """The sampled range of every degree of freedom (see the module docstring).
 
     Raises:
         InvalidInput: a joint that cannot be sampled (its name and type are given).
     """
-    key = "manip.workspace.joint_space"
-    if key in robot.cache:
-        return robot.cache[key]
+    return robot.cache.get_or_build(JOINT_SPACE(), lambda: _build_joint_space(robot))
+
+
+def _build_joint_space(robot: Robot) -> JointSpace:
+    """A new :class:`JointSpace` of ``robot`` (uncached; :func:`joint_space` caches it)."""
     lower, upper, idx, cont, limited = [], [], [], [], []
     lo_q, hi_q = robot.lower, robot.upper
     for joint, name in zip(list(robot.model.joints)[1:], robot.joint_names):
@@ -121,7 +128,7 @@ def joint_space(robot: Robot) -> JointSpace:
                 f"nv = {joint.nv}) cannot be sampled: workspace sampling supports revolute, "
                 "prismatic and continuous joints"
             )
-    space = JointSpace(
+    return JointSpace(
         lower=np.array(lower, dtype=float),
         upper=np.array(upper, dtype=float),
         idx_q=np.array(idx, dtype=np.intp),
@@ -129,8 +136,6 @@ def joint_space(robot: Robot) -> JointSpace:
         limited=np.array(limited, dtype=bool),
         nq=robot.nq,
     )
-    robot.cache[key] = space
-    return space
 
 
 def check_sampler(sampler: str) -> str:

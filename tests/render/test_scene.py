@@ -36,11 +36,6 @@ from manip.workspace import compute_workspace
 
 
 @pytest.fixture(scope="module")
-def puma():
-    return manip.load("puma560")
-
-
-@pytest.fixture(scope="module")
 def puma_ws(puma):
     return compute_workspace(
         puma,

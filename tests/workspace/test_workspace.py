@@ -54,11 +54,6 @@ def two_link():
     return manip.load("planar2r")
 
 
-@pytest.fixture(scope="module")
-def puma():
-    return manip.load("puma560")
-
-
 def spherical_rrp(r1: float, r2: float) -> manip.Robot:
     """θ1 about Z0, θ2 about the horizontal Z2 through the same point, d3 along the boom Z3
     (modified D-H, all offsets zero): the tool sits at distance d3 from the base origin."""
@@ -210,6 +205,13 @@ def test_joint_limit_margin():
     space = joint_space(robot)
     Q = np.array([[0.0, 0.0], [math.pi, 0.0], [math.pi / 2, -math.pi / 2], [0.0, -math.pi]])
     assert joint_limit_margin(space, Q) == pytest.approx([1.0, 0.0, 0.5, 0.0])
+
+
+def test_joint_space_is_cached_in_its_slot():
+    robot = manip.load("planar2r")
+    space = joint_space(robot)
+    assert joint_space(robot) is space
+    assert robot.cache.slots()["workspace.joint_space"] == 1
 
 
 # ---------------------------------------------------------------------- repeatability

@@ -30,7 +30,6 @@ from manip.safety import describe_path, parse_xml, read_bytes
 DEFAULT_RGBA = (0.82, 0.82, 0.82, 1.0)
 
 
-
 @dataclass
 class MeshPart:
     """The triangles of one material.
@@ -102,13 +101,14 @@ class _Reader:
                 normals.append(n)
                 indices.append(i + offset)
                 offset += len(p)
-            has_normals = all(n is not None for n in normals)
+            given = [n for n in normals if n is not None]
+            has_normals = len(given) == len(normals)
             out.append(
                 MeshPart(
                     material=material,
                     rgba=self.colors.get(material, DEFAULT_RGBA),
                     positions=np.vstack(positions).astype(np.float32),
-                    normals=np.vstack(normals).astype(np.float32) if has_normals else None,
+                    normals=np.vstack(given).astype(np.float32) if has_normals else None,
                     indices=np.vstack(indices).astype(np.uint32),
                 )
             )

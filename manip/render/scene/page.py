@@ -266,28 +266,6 @@ def camera_command(
     }
 
 
-def _merged_labels(
-    triads: list[tuple[FloatArray, str]], reach: float, tol: float
-) -> list[str | None]:
-    """Labels of frames whose z axes point to the same place (within ``tol`` [m], ``reach``
-    [m] along z) written once, on the first frame (``"6, tool"``), nothing on the others."""
-    tips = [T[:3, :3] @ np.array([0.0, 0.0, reach]) + T[:3, 3] for T, _ in triads]
-    out: list[str | None] = [text for _, text in triads]
-    for i in range(len(triads)):
-        if out[i] is None:
-            continue
-        same = [
-            j
-            for j in range(i + 1, len(triads))
-            if out[j] is not None and np.linalg.norm(tips[j] - tips[i]) < tol
-        ]
-        if same:
-            out[i] = ", ".join([str(out[i])] + [str(out[j]) for j in same])
-            for j in same:
-                out[j] = None
-    return out
-
-
 def ground_grid(centre: FloatArray, radius: float) -> geo.Part:
     """Grid lines in the horizontal plane through ``centre``, spaced by a round length."""
     raw = max(radius, 0.05) / 4
