@@ -40,10 +40,12 @@ def load_batch_kernel(path: Path, entry: str) -> Kernel:
         raise toolchain.LoadError(f"cannot load ({exc})") from None
     fn.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_ssize_t]
     fn.restype = None
-    return _wrap(fn, lib, entry)
+    return _wrap(fn, entry)
 
 
-def _wrap(fn: Any, lib: Any, entry: str) -> Kernel:
+def _wrap(fn: Any, entry: str) -> Kernel:
+    """``fn`` (a ctypes function, which holds its library: the library stays loaded while the
+    kernel lives) as a :data:`Kernel`."""
     if entry == ENTRY_SINGLE:
 
         def kernel(Q: FloatArray, outs: Sequence[FloatArray]) -> None:
@@ -55,7 +57,6 @@ def _wrap(fn: Any, lib: Any, entry: str) -> Kernel:
             pointers = (ctypes.c_void_p * len(outs))(*(out.ctypes.data for out in outs))
             fn(Q.ctypes.data, ctypes.addressof(pointers), Q.shape[0])
 
-    kernel.manip_library = lib  # type: ignore[attr-defined]  # keeps the library loaded
     return kernel
 
 

@@ -47,8 +47,8 @@ def agreement(reference: ca.Function, candidate: ca.Function) -> str:
         got = candidate.call(args)
     except RuntimeError as exc:
         return f"evaluation failed: {exc}"
-    for w, g in zip(want, got):
-        w, g = np.asarray(w.full()), np.asarray(g.full())
+    for w_dm, g_dm in zip(want, got):
+        w, g = np.asarray(w_dm.full()), np.asarray(g_dm.full())
         if w.shape != g.shape or not np.allclose(g, w, rtol=1e-9, atol=1e-12, equal_nan=True):
             return "the compiled function disagrees with the interpreted one"
     return ""
@@ -108,7 +108,7 @@ def compile_function(
             flag_sets=flag_sets,
             load=lambda path: _load(name, path),
             verify=lambda candidate: agreement(function, candidate),
-            extra=(ca.__version__, str(ABI)),
+            extra=(ca.__version__, str(ABI)),  # type: ignore[attr-defined]  # not in casadi's stub
             what=f"the CasADi function {name}",
             hint="use backend='interpreted' or 'auto'",
             cmd=cmd,

@@ -97,41 +97,35 @@ class Graph:
 
     def mul(self, x: Expr, y: Expr) -> Expr:
         """``x · y``."""
-        if isinstance(x, float) and isinstance(y, float):
-            return x * y
-        if isinstance(y, float):
-            x, y = y, x
         if isinstance(x, float):
-            assert not isinstance(y, float)
-            if x == 0.0:
-                return 0.0
-            sign = y[0] if x > 0 else -y[0]
-            k = abs(x)
-            if k == 1.0:
-                return (sign, y[1])
-            inner = self.nodes[y[1]]
-            if inner[0] == "scale":  # k·(k'·a) = (k k')·a
-                k = k * inner[1]
-                if k == 1.0:
-                    return (sign, inner[2])
-                return (sign, self._node(("scale", k, inner[2])))
-            return (sign, self._node(("scale", k, y[1])))
+            return x * y if isinstance(y, float) else self._scale(x, y)
+        if isinstance(y, float):
+            return self._scale(y, x)
         a, b = sorted((x[1], y[1]))
         return (x[0] * y[0], self._node(("mul", a, b)))
 
+    def _scale(self, k: float, y: tuple[int, int]) -> Expr:
+        """``k · y`` for a constant ``k``."""
+        if k == 0.0:
+            return 0.0
+        sign = y[0] if k > 0 else -y[0]
+        k = abs(k)
+        if k == 1.0:
+            return (sign, y[1])
+        inner = self.nodes[y[1]]
+        if inner[0] == "scale":  # k·(k'·a) = (k k')·a
+            k = k * inner[1]
+            if k == 1.0:
+                return (sign, inner[2])
+            return (sign, self._node(("scale", k, inner[2])))
+        return (sign, self._node(("scale", k, y[1])))
+
     def add(self, x: Expr, y: Expr) -> Expr:
         """``x + y``."""
-        if isinstance(x, float) and isinstance(y, float):
-            return x + y
         if isinstance(x, float):
-            x, y = y, x
+            return x + y if isinstance(y, float) else self._add_constant(y, x)
         if isinstance(y, float):
-            assert not isinstance(x, float)
-            if y == 0.0:
-                return x
-            if x[0] > 0:
-                return (1, self._node(("addc", x[1], y)))
-            return (1, self._node(("rsubc", y, x[1])))  # −a + k = k − a
+            return self._add_constant(x, y)
         (sx, nx), (sy, ny) = x, y
         if sx == sy:
             if nx == ny:
@@ -143,6 +137,14 @@ class Graph:
         if sx > 0:
             return (1, self._node(("sub", nx, ny)))
         return (1, self._node(("sub", ny, nx)))
+
+    def _add_constant(self, x: tuple[int, int], k: float) -> Expr:
+        """``x + k`` for a constant ``k``."""
+        if k == 0.0:
+            return x
+        if x[0] > 0:
+            return (1, self._node(("addc", x[1], k)))
+        return (1, self._node(("rsubc", k, x[1])))  # −a + k = k − a
 
     def sub(self, x: Expr, y: Expr) -> Expr:
         """``x − y``."""
@@ -200,8 +202,8 @@ class ExprPose:
     @staticmethod
     def constant(rotation: Any, translation: Any) -> ExprPose:
         """A constant pose, every coefficient :func:`snap`-ped."""
-        R = [[snap(rotation[i, j]) for j in range(3)] for i in range(3)]
-        p = [snap(translation[i]) for i in range(3)]
+        R: list[list[Expr]] = [[snap(rotation[i, j]) for j in range(3)] for i in range(3)]
+        p: list[Expr] = [snap(translation[i]) for i in range(3)]
         return ExprPose(R, p)
 
     @staticmethod

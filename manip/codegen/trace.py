@@ -120,7 +120,8 @@ class KinematicTracer:
             return found
         kind = self.kind(j)
         g, iq = self.graph, int(self.model.joints[j].idx_q)
-        eye, zero = ExprPose.identity().R, [0.0, 0.0, 0.0]
+        eye = ExprPose.identity().R
+        zero: list[Expr] = [0.0, 0.0, 0.0]
         family = kind.family
         if family == "revolute":
             q = g.q(iq)
@@ -213,7 +214,7 @@ class KinematicTracer:
         nv = int(self.model.nv)
         if reference == "local":
             A = self.frame_jacobian(frame_id, "aligned")
-            J = [[0.0] * nv for _ in range(6)]
+            J: list[list[Expr]] = [[0.0] * nv for _ in range(6)]
             for half in (0, 3):
                 for i in range(3):
                     col = pose.column(i)

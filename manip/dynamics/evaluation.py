@@ -87,14 +87,15 @@ def per_sample(
         raise ValueError(f"per_sample takes no rows or two, got {len(rows)}")
     Q, single = configuration_rows(robot, q)
     n = Q.shape[0]
-    V, W = (repeated_rows(x, n, robot.nv, name) for x, name in rows) if rows else (None, None)
+    further = [repeated_rows(x, n, robot.nv, name) for x, name in rows]
     model = dynamics_model(robot, payload, gravity)
     data = model.createData()
     out = np.empty((n, robot.nv))
-    if V is None:  # two loops, not one with *args: the unpacking costs ≈ 0.4 µs a sample
+    if not further:  # two loops, not one with *args: the unpacking costs ≈ 0.4 µs a sample
         for k in range(n):
             out[k] = algorithm(model, data, Q[k])
     else:
+        V, W = further
         for k in range(n):
             out[k] = algorithm(model, data, Q[k], V[k], W[k])
     return out[0] if single else out

@@ -65,7 +65,7 @@ import pinocchio as pin
 
 from manip.codegen import toolchain
 from manip.codegen.batch_kernel import Kernel, compile_batch_kernel
-from manip.codegen.c_emit import C_BLOCK, c_literal, c_point_statements
+from manip.codegen.c_emit import C_BLOCK, c_point_statements
 from manip.codegen.errors import (
     CompilationFailed,
     CompiledBackendError,
@@ -85,7 +85,7 @@ from manip.codegen.reference import (
 )
 from manip.codegen.trace import Trace, UnsupportedJoint, trace_frame
 from manip.errors import InvalidInput
-from manip.model.joints import joint_kind
+from manip.model.context import CacheSlot, KernelCache
 from manip.spatial import FloatArray
 
 __all__ = [
@@ -108,6 +108,7 @@ __all__ = [
     "cache_dir",
     "compiled_available",
     "c_point_statements",
+    "EVALUATORS",
     "Evaluator",
     "evaluator",
     "check_frame",
@@ -255,28 +256,30 @@ class Evaluator:
         return outs
 
 
+#: The :class:`Evaluator` of each (model object, frame, with Jacobian) in ``robot.cache``.
+EVALUATORS: CacheSlot[Evaluator] = CacheSlot("kinematics.batch.evaluator")
+
+
 def evaluator(
-    model: pin.Model, frame_id: int, cache: dict[Any, Any], jacobian: bool = False
+    model: pin.Model, frame_id: int, cache: KernelCache, jacobian: bool = False
 ) -> Evaluator:
     """The :class:`Evaluator` of a frame, cached in ``cache`` (``robot.cache``) per model object,
     frame and kind (``frame_id`` is not checked here: see :func:`check_frame`)."""
-    key: tuple[Any, ...] = ("manip.kinematics.batch", id(model), frame_id)
-    if jacobian:
-        key += ("jacobian",)
+    key = EVALUATORS(id(model), frame_id, jacobian)
     ev = cache.get(key)
-    if isinstance(ev, Evaluator) and ev.model is model:
+    if ev is not None and ev.model is model:
         return ev
     try:
         trace, unsupported = trace_frame(model, frame_id, jacobian), ""
     except UnsupportedJoint as exc:
         trace, unsupported = None, str(exc)
     ev = Evaluator(model, frame_id, trace, jacobian, unsupported)
-    cache[key] = ev
+    cache.put(key, ev)
     return ev
 
 
 def compiled_available(
-    model: pin.Model, frame_id: int, *, cache: dict[Any, Any], jacobian: bool = False
+    model: pin.Model, frame_id: int, *, cache: KernelCache, jacobian: bool = False
 ) -> bool:
     """Whether :func:`fk_batch` (or, with ``jacobian``, :func:`jacobian_batch`) can use compiled
     code for this frame (compiling it if needed).
@@ -284,7 +287,7 @@ def compiled_available(
     Args:
         model: The Pinocchio model.
         frame_id: Index in ``model.frames``.
-        cache: Per-process cache dict (``robot.cache``).
+        cache: The per-process kernel cache (``robot.cache``, or a fresh :class:`KernelCache`).
         jacobian: Ask about the pose + Jacobian kernel instead of the pose kernel.
     """
     ev = evaluator(model, check_frame(model, frame_id), cache, jacobian)
@@ -331,7 +334,7 @@ def fk_batch(
     frame_id: int,
     Q: FloatArray,
     *,
-    cache: dict[Any, Any],
+    cache: KernelCache,
     backend: str = "auto",
 ) -> FloatArray:
     """Pose of one frame in the world frame at N configurations.
@@ -346,7 +349,7 @@ def fk_batch(
         Q: Configurations, shape ``(N, nq)`` [rad] / [m] (``(cos θ, sin θ)`` pairs for continuous
             and planar joints, used as given). Non-finite values are not rejected here (they
             propagate to the result); :func:`manip.kinematics.fk_batch` validates them.
-        cache: A dict kept for the process (``robot.cache``) that holds the traced chain, the
+        cache: The per-process kernel cache (``robot.cache``) that holds the traced chain, the
             numpy program and the loaded compiled kernel for this model and frame.
         backend: ``"compiled"`` (generated C, see the module docs), ``"numpy"`` (vectorised
             numpy) or ``"auto"``: compiled code when a C compiler is available (the first call
@@ -371,7 +374,7 @@ def jacobian_batch(
     frame_id: int,
     Q: FloatArray,
     *,
-    cache: dict[Any, Any],
+    cache: KernelCache,
     backend: str = "auto",
 ) -> tuple[FloatArray, FloatArray]:
     """Pose and geometric Jacobian of one frame at N configurations (LOCAL_WORLD_ALIGNED).
@@ -388,7 +391,7 @@ def jacobian_batch(
             ``cache``).
         frame_id: Index of the frame in ``model.frames``.
         Q: Configurations, shape ``(N, nq)`` [rad] / [m] (as in :func:`fk_batch`).
-        cache: A dict kept for the process (``robot.cache``); the pose + Jacobian evaluator is
+        cache: The per-process kernel cache (``robot.cache``); the pose + Jacobian evaluator is
             cached next to :func:`fk_batch`'s pose evaluator.
         backend: As in :func:`fk_batch` (``"auto"`` falls back to the Pinocchio loop below
             :data:`SMALL_N_JACOBIAN` configurations when there is no compiled code). Frames
@@ -465,7 +468,7 @@ def frame_jacobian_batch(
     frame_id: int,
     Q: FloatArray,
     *,
-    cache: dict[Any, Any],
+    cache: KernelCache,
     reference: str = "aligned",
     backend: str = "auto",
 ) -> tuple[FloatArray, FloatArray]:
@@ -479,7 +482,7 @@ def frame_jacobian_batch(
         model: The Pinocchio model.
         frame_id: Index of the frame in ``model.frames``.
         Q: Configurations, shape ``(N, nq)`` [rad] / [m].
-        cache: Per-process cache dict (``robot.cache``).
+        cache: The per-process kernel cache (``robot.cache``, or a fresh :class:`KernelCache`).
         reference: ``"aligned"`` (LOCAL_WORLD_ALIGNED, default), ``"world"`` (WORLD: linear
             rows are the velocity of the body point at the world origin) or ``"local"`` (LOCAL:
             both parts in the frame's axes); a :class:`pinocchio.ReferenceFrame` also works.
@@ -496,48 +499,3 @@ def frame_jacobian_batch(
     reference = check_reference(reference)
     T, J = jacobian_batch(model, frame_id, Q, cache=cache, backend=backend)
     return T, express_jacobian(T, J, reference)
-
-
-# ---------------------------------------------------------------------- compatibility aliases
-# Private names that manip.ik.kernel and manip.trajectory.timing still import (to be ported to
-# manip.codegen next; then these go). Same signatures and behaviour as before the move.
-def _joint_family(joint: Any) -> tuple[str, tuple[float, ...]] | None:
-    """``(family, axis)`` as before (``"revolute"`` for ``RUB*`` too, ``None`` for the unaligned
-    continuous joint and the untraced families); use :func:`manip.model.joints.joint_kind`."""
-    try:
-        kind = joint_kind(joint)
-    except InvalidInput:
-        return None
-    if kind.family == "continuous" and not kind.aligned:
-        return None
-    if kind.family in ("revolute", "continuous", "prismatic"):
-        assert kind.axis is not None
-        return ("prismatic" if kind.family == "prismatic" else "revolute"), kind.axis
-    if kind.family in ("translation", "planar"):
-        return kind.family, ()
-    return None
-
-
-def _trace(model: pin.Model, frame_id: int, jacobian: bool = False) -> Trace | None:
-    """:func:`manip.codegen.trace.trace_frame`, ``None`` instead of :class:`UnsupportedJoint`."""
-    try:
-        return trace_frame(model, frame_id, jacobian)
-    except UnsupportedJoint:
-        return None
-
-
-def _build(source: str, cmd: list[str], flags: tuple[str, ...], path: Path) -> tuple[Path, str]:
-    """:func:`manip.codegen.toolchain.build_library` as ``(path, "")`` or ``(path, why not)``."""
-    try:
-        return toolchain.build_library(source, cmd, flags, path), ""
-    except CompilationFailed as exc:
-        return path, str(exc)
-
-
-_c_literal = c_literal
-_compiler_id = toolchain.compiler_id
-_cpu_id = toolchain.cpu_id
-_jacobian_loop = jacobian_loop
-_disagreement = disagreement
-_backend_error = backend_error
-_check_frame = check_frame

@@ -252,7 +252,8 @@ def analytic_jacobian(
                 "(|cos pitch| < 1e-9): use representation='quaternion'"
             )
         rates = np.linalg.solve(E, J[3:])
-        return AnalyticJacobian(np.vstack([J[:3], rates]), "rpy", rpy, np.linalg.inv(E), distance)
+        E_inv = np.asarray(np.linalg.inv(E), dtype=np.float64)
+        return AnalyticJacobian(np.vstack([J[:3], rates]), "rpy", rpy, E_inv, distance)
     if representation == "quaternion":
         eps = matrix_to_euler_parameters(R)
         G = quaternion_rate_matrix(eps)

@@ -153,10 +153,12 @@ def _joint_vector(values: ArrayLike, name: str, table: DHTable) -> FloatArray:
     return _vector(values, name, table.dof, f"one per joint of {table.name}")
 
 
-def _check_frame(frame: str, name: str) -> str:
-    if frame not in FRAMES:
-        raise InvalidInput(f"{name}: unknown frame {frame!r} (valid: {', '.join(FRAMES)})")
-    return frame
+def _check_frame(frame: object, name: str) -> Frame:
+    if frame == "tool":
+        return "tool"
+    if frame == "base":
+        return "base"
+    raise InvalidInput(f"{name}: unknown frame {frame!r} (valid: {', '.join(FRAMES)})")
 
 
 def _chain(table: DHTable, q: FloatArray) -> _Chain:

@@ -16,7 +16,7 @@ from __future__ import annotations
 import threading
 from collections.abc import Callable, Hashable
 from dataclasses import dataclass, field
-from typing import Any, Generic, TypeVar
+from typing import Any, Generic, NamedTuple, TypeVar
 
 import pinocchio as pin
 
@@ -45,12 +45,12 @@ class RobotContext:
         return self._visual_data
 
 
-@dataclass(frozen=True)
-class CacheKey(Generic[T]):
+class CacheKey(NamedTuple, Generic[T]):
     """A key of a :class:`KernelCache` entry whose value has type ``T``.
 
     Made by a :class:`CacheSlot` (``SLOT(frame_id, backend)``); two keys are equal when their
-    slot and parts are.
+    slot and parts are. A named tuple: making, hashing and comparing one stays cheap on the
+    per-call paths of the batch kernels.
     """
 
     slot: str
@@ -149,25 +149,6 @@ class KernelCache:
 
     def __reduce__(self) -> Any:  # never pickled with its contents (closures, C handles)
         return (KernelCache, ())
-
-    # TEMPORARY dict-style access while modules move to slots; removed after the conversion.
-    def __getitem__(self, key: Any) -> Any:
-        return self._entries[key]
-
-    def __setitem__(self, key: Any, value: Any) -> None:
-        with self._lock:
-            self._entries[key] = value
-
-    def pop(self, key: Any, *default: Any) -> Any:
-        with self._lock:
-            return self._entries.pop(key, *default)
-
-    def values(self) -> list[Any]:
-        return list(self._entries.values())
-
-    def setdefault(self, key: Any, value: Any) -> Any:
-        with self._lock:
-            return self._entries.setdefault(key, value)
 
 
 class ContextStore:

@@ -23,13 +23,16 @@ from manip.errors import (
     JointLimitWarning,
 )
 from manip.model.configuration_space import ConfigurationSpace
-from manip.model.context import ContextStore, KernelCache, RobotContext
+from manip.model.context import CacheSlot, ContextStore, KernelCache, RobotContext
 from manip.safety import quote
 from manip.spatial import FloatArray
 from manip.validate import vector
 
 #: Joint limit slack [rad] or [m] below which a value counts as inside its limits.
 LIMIT_TOLERANCE = 1e-9
+
+#: The configuration space of a robot's model, in its kernel cache.
+SPACE: CacheSlot[ConfigurationSpace] = CacheSlot("model.configuration_space")
 
 
 @dataclass(frozen=True, eq=False)
@@ -151,9 +154,7 @@ class Robot:
     @property
     def space(self) -> ConfigurationSpace:
         """The configuration space (:class:`manip.model.ConfigurationSpace`) of the model."""
-        return self._store.kernels.get_or_build(
-            "manip.model.configuration_space", lambda: ConfigurationSpace(self.model)
-        )
+        return self._store.kernels.get_or_build(SPACE(), lambda: ConfigurationSpace(self.model))
 
     def joint_types(self) -> list[str]:
         """Each joint's family: ``"revolute"``, ``"continuous"``, ``"prismatic"``, ``"planar"``,
@@ -270,22 +271,3 @@ class Robot:
     def __repr__(self) -> str:
         kind = f"{self.dh.convention} D-H" if self.dh is not None else "URDF"
         return f"Robot({self.name!r}, dof={self.dof}, tool={self.tool_frame!r}, from {kind})"
-
-
-_MOVED = {  # TEMPORARY during the reorganisation: removed when every importer is updated
-    "load": "manip.model.load",
-    "from_dh": "manip.model.load",
-    "from_urdf": "manip.model.load",
-    "from_example_robot_data": "manip.model.load",
-    "erd_names": "manip.model.load",
-    "ERD_SETTINGS": "manip.model.load",
-    "set_self_collision_pairs": "manip.model.self_collision",
-}
-
-
-def __getattr__(name: str):  # TEMPORARY
-    if name in _MOVED:
-        import importlib
-
-        return getattr(importlib.import_module(_MOVED[name]), name)
-    raise AttributeError(name)

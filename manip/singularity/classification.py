@@ -37,6 +37,7 @@ from numpy.typing import ArrayLike
 
 from manip.errors import InvalidInput
 from manip.kinematics.jacobians import jacobian
+from manip.model.context import CacheSlot
 from manip.model.robot import Robot
 from manip.spatial import FloatArray
 from manip.validate import real_array
@@ -145,15 +146,20 @@ def _closest_point(lines: list[tuple[FloatArray, FloatArray]]) -> tuple[FloatArr
         P = np.eye(3) - np.outer(d, d)
         A += P
         b += P @ p
-    x = np.linalg.lstsq(A, b, rcond=None)[0]
+    x = np.asarray(np.linalg.lstsq(A, b, rcond=None)[0], dtype=np.float64)
     dist = max(float(np.linalg.norm((np.eye(3) - np.outer(d, d)) @ (x - p))) for p, d in lines)
     return x, dist
 
 
+#: The wrist structure of a robot (``None``: no spherical wrist), in its kernel cache.
+_WRIST: CacheSlot[_WristStructure | None] = CacheSlot("singularity.wrist")
+
+
 def _wrist_structure(robot: Robot) -> _WristStructure | None:
-    key = "manip.singularity.wrist"
-    if key in robot.cache:
-        return robot.cache[key]
+    return robot.cache.get_or_build(_WRIST(), lambda: _detect_wrist(robot))
+
+
+def _detect_wrist(robot: Robot) -> _WristStructure | None:
     result = None
     kinds = robot.joint_types()
     if robot.nv == 6 and robot.nq == 6 and all(k == "revolute" for k in kinds[3:]):
@@ -176,7 +182,6 @@ def _wrist_structure(robot: Robot) -> _WristStructure | None:
                 (_, z1), (_, z2) = _axis_lines(robot, q, [1, 2])
                 shoulder = bool(np.linalg.norm(np.cross(z1, z2)) > 1e-6)
             result = _WristStructure((1, 2, 3, 4, 5, 6), elbow, shoulder)
-    robot.cache[key] = result
     return result
 
 

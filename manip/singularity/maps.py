@@ -329,19 +329,18 @@ def _zero_curves(robot: Robot, smap: SingularityMap, tol: float) -> list[FloatAr
         roots = _bisect(robot, smap, np.vstack(starts), np.vstack(ends), tol, floor)
         curves = np.split(roots, np.cumsum(sizes)[:-1])
     for k in range(len(y)):  # rows of zeros: y = y[k]
-        if np.all(D0[k] == 0.0) and not _covered(curves, None, y[k]):
+        if np.all(D0[k] == 0.0) and not _covered(curves, 1, y[k]):
             curves.append(np.column_stack([x, np.full_like(x, y[k])]))
     for k in range(len(x)):  # columns of zeros: x = x[k]
-        if np.all(D0[:, k] == 0.0) and not _covered(curves, x[k], None):
+        if np.all(D0[:, k] == 0.0) and not _covered(curves, 0, x[k]):
             curves.append(np.column_stack([np.full_like(y, x[k]), y]))
     return curves
 
 
-def _covered(curves: list[FloatArray], xv: float | None, yv: float | None) -> bool:
+def _covered(curves: list[FloatArray], column: int, value: float) -> bool:
+    """Whether a curve runs along ``x = value`` (``column`` 0) or ``y = value`` (1)."""
     for c in curves:
-        values = c[:, 1] if yv is not None else c[:, 0]
-        target = yv if yv is not None else xv
-        if np.all(np.abs(values - target) < 1e-9):
+        if np.all(np.abs(c[:, column] - value) < 1e-9):
             return True
     return False
 
@@ -352,7 +351,7 @@ def _minimum_points(robot: Robot, smap: SingularityMap, tol: float) -> list[Floa
 
     S = smap.values["sigma_min"]
     ny, nx = S.shape
-    points = []
+    points: list[FloatArray] = []
     threshold = max(tol, 0.05 * float(S.max()))
     for r in range(1, ny - 1):
         for c in range(1, nx - 1):

@@ -16,32 +16,36 @@ import numpy as np
 import pinocchio as pin
 
 from manip.kinematics.jacobians import TASK_ROWS, jacobian
+from manip.model.context import CacheSlot
 from manip.model.robot import Robot
 from manip.validate import choice
 
-__all__ = ["default_task", "is_planar", "resolve_task", "task_parts"]
+__all__ = ["PLANAR", "default_task", "is_planar", "resolve_task", "task_parts"]
+
+#: Whether a frame (key: its name) moves in the base XY plane, in the robot's kernel cache.
+PLANAR: CacheSlot[bool] = CacheSlot("singularity.is_planar")
 
 
 def is_planar(robot: Robot, frame: str | None = None) -> bool:
     """Whether the frame moves in the base XY plane: no vz, ωx, ωy at random configurations."""
-    key = ("manip.singularity.is_planar", frame or robot.tool_frame)
-    if key not in robot.cache:
-        rng = np.random.default_rng(0)
-        lower = np.where(np.isfinite(robot.lower), robot.lower, -np.pi)
-        upper = np.where(np.isfinite(robot.upper), robot.upper, np.pi)
-        planar = True
-        for _ in range(3):
-            q = (
-                pin.randomConfiguration(robot.model, lower, upper)
-                if robot.nq != robot.nv
-                else (rng.uniform(lower, upper))
-            )
-            J = jacobian(robot, q, frame)
-            if np.abs(J[[2, 3, 4]]).max() > 1e-12:
-                planar = False
-                break
-        robot.cache[key] = planar
-    return bool(robot.cache[key])
+    key = PLANAR(frame or robot.tool_frame)
+    return robot.cache.get_or_build(key, lambda: _planar(robot, frame))
+
+
+def _planar(robot: Robot, frame: str | None) -> bool:
+    rng = np.random.default_rng(0)
+    lower = np.where(np.isfinite(robot.lower), robot.lower, -np.pi)
+    upper = np.where(np.isfinite(robot.upper), robot.upper, np.pi)
+    for _ in range(3):
+        q = (
+            pin.randomConfiguration(robot.model, lower, upper)
+            if robot.nq != robot.nv
+            else (rng.uniform(lower, upper))
+        )
+        J = jacobian(robot, q, frame)
+        if np.abs(J[[2, 3, 4]]).max() > 1e-12:
+            return False
+    return True
 
 
 def default_task(robot: Robot, frame: str | None = None) -> str:

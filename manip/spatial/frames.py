@@ -56,13 +56,13 @@ def solve_transform_equation(
         )
     side, pos = unknowns[0]
     other = "right" if side == "left" else "left"
-    checked: dict[str, list[FloatArray | None]] = {}
+    checked: dict[str, list[FloatArray]] = {}  # the known factors (the unknown left out)
     for name, fs in sides.items():
         checked[name] = [
-            None if f is None else check_transform(f, name=f"{name}[{i}]") for i, f in enumerate(fs)
+            check_transform(f, name=f"{name}[{i}]") for i, f in enumerate(fs) if f is not None
         ]
     before = compose(*checked[side][:pos])
-    after = compose(*checked[side][pos + 1 :])
+    after = compose(*checked[side][pos:])
     known = compose(*checked[other])
     return invert_transform(before) @ known @ invert_transform(after)
 

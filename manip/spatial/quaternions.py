@@ -137,7 +137,7 @@ def cayley_to_matrix(s: ArrayLike) -> FloatArray:
     """
     S = skew(s)
     eye = np.eye(3)
-    return np.linalg.solve(eye - S, eye + S)
+    return np.asarray(np.linalg.solve(eye - S, eye + S), dtype=np.float64)
 
 
 def matrix_to_cayley(R: ArrayLike) -> FloatArray:

@@ -46,6 +46,9 @@ class NumericFunction:
         # Per output: (nonzero buffer, dense column-major array, nonzero indices or None, view
         # returned: the dense array, or its first column for a column vector)
         self._outs: list[tuple[FloatArray, FloatArray, Any, FloatArray]] = []
+        # CasADi's FunctionBuffer and its evaluation, or None (a CasADi without buffer()).
+        self._buffer: Any
+        self._eval: Any
         buffer = getattr(function, "buffer", None)
         self._buffer, self._eval = buffer() if buffer is not None else (None, None)
         for i in range(function.n_in()):
@@ -58,7 +61,7 @@ class NumericFunction:
                 index, view = np.array(sp.find(), dtype=np.intp), None
             self._args.append((nz, view, shape, shape[0] * shape[1], index))
             if self._buffer is not None:
-                self._buffer.set_arg(i, memoryview(nz))
+                self._buffer.set_arg(i, nz.data)
         for i in range(function.n_out()):
             sp = function.sparsity_out(i)
             nz = np.zeros(sp.nnz())
@@ -72,7 +75,7 @@ class NumericFunction:
             view = dense[:, 0] if shape[1] == 1 else dense
             self._outs.append((nz, dense, index, view))
             if self._buffer is not None:
-                self._buffer.set_res(i, memoryview(nz))
+                self._buffer.set_res(i, nz.data)
 
     def __call__(self, *args: Any) -> Any:
         """Evaluate at numeric arguments.

@@ -47,6 +47,7 @@ from manip.symbolic.values import (
     is_symbolic,
     numeric_out,
     same_type,
+    solve,
 )
 
 __all__ = [
@@ -233,16 +234,22 @@ class DynamicsMethods:
         q: The configuration symbol, ``SX`` of size ``nq``.
         name: A short name, used in Function names.
         functions: The memo of the Functions built.
-        nq: Length of a configuration vector.
-        nv: Number of degrees of freedom.
     """
 
     model: pin.Model
     q: ca.SX
     name: str
     functions: FunctionMemo
-    nq: int
-    nv: int
+
+    @property
+    def nq(self) -> int:
+        """Length of a configuration vector."""
+        raise NotImplementedError
+
+    @property
+    def nv(self) -> int:
+        """Number of degrees of freedom (length of a velocity/tangent vector)."""
+        raise NotImplementedError
 
     def local_pose(self, j: int) -> SXPose:
         """Joint ``j``'s frame in its parent's, ``jointPlacement[j] · M_j(q)`` (``SX`` of
@@ -388,8 +395,7 @@ class DynamicsMethods:
             bias = ca.DM(bias)
         if isinstance(M, np.ndarray):
             M = ca.DM(M)
-        M, rhs = same_type([M, ca.reshape(tau_c, -1, 1) - bias])
-        return numeric_out(ca.solve(M, rhs), numeric)
+        return numeric_out(solve(M, ca.reshape(tau_c, -1, 1) - bias), numeric)
 
     def rnea_function(self, *, gravity: Any = None, backend: str = "interpreted") -> ca.Function:
         """``casadi.Function`` ``(q, v, a) → tau``: inverse dynamics (see :meth:`rnea`).

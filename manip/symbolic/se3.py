@@ -14,7 +14,7 @@ from typing import Any
 import casadi as ca
 
 from manip.errors import InvalidInput
-from manip.symbolic.values import CasadiExpr, as_casadi, is_symbolic, numeric_out
+from manip.symbolic.values import CasadiType, as_casadi, is_symbolic, numeric_out
 
 __all__ = [
     "skew",
@@ -26,7 +26,7 @@ __all__ = [
 ]
 
 
-def skew(w: CasadiExpr) -> CasadiExpr:
+def skew(w: CasadiType) -> CasadiType:
     """The cross-product matrix ``[w]×`` of a 3-vector (``skew(a) @ b == a × b``)."""
     w = as_casadi(w, "w")
     if w.numel() != 3:
@@ -38,7 +38,7 @@ def skew(w: CasadiExpr) -> CasadiExpr:
     return S
 
 
-def vee(M: CasadiExpr) -> CasadiExpr:
+def vee(M: CasadiType) -> CasadiType:
     """The vector ``w`` of a skew-symmetric 3×3 matrix ``[w]×`` (antisymmetric part used)."""
     M = as_casadi(M, "M")
     if M.shape != (3, 3):

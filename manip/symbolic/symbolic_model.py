@@ -50,15 +50,15 @@ from manip.codegen.casadi_lower import CasadiLowering, SXPose
 from manip.codegen.jacobian_references import check_reference
 from manip.codegen.trace import JACOBIAN_REFERENCES, KinematicTracer
 from manip.errors import FrameNotFound, InvalidInput
-from manip.model.context import KernelCache
+from manip.model.context import CacheSlot, KernelCache
 from manip.spatial import FloatArray
 from manip.symbolic import configuration
 from manip.symbolic.backends import FunctionMemo
 from manip.symbolic.rnea import DynamicsMethods
 from manip.symbolic.se3 import left_jacobian_inverse, pose_error
-from manip.symbolic.values import CasadiExpr, as_casadi, c_name
+from manip.symbolic.values import as_casadi, c_name
 
-__all__ = ["REFERENCES", "Frame", "CACHE_KEY", "SymbolicModel", "mirror"]
+__all__ = ["REFERENCES", "Frame", "MIRRORS", "SymbolicModel", "mirror"]
 
 #: Valid ``reference`` values of the Jacobians (Pinocchio's names in brackets): ``"aligned"``
 #: (LOCAL_WORLD_ALIGNED), ``"world"`` (WORLD), ``"local"`` (LOCAL).
@@ -66,10 +66,6 @@ REFERENCES = JACOBIAN_REFERENCES
 
 #: A frame, by name or by index in ``model.frames``.
 Frame = str | int
-
-#: The key of a Robot's mirror in its :class:`~manip.model.context.KernelCache` (with the
-#: model's ``id``).
-CACHE_KEY = "manip.symbolic"
 
 
 class SymbolicModel(DynamicsMethods):
@@ -275,7 +271,7 @@ class SymbolicModel(DynamicsMethods):
 
     def frame_error(
         self, frame: Frame | None, T_target: Any, *, method: str = "log"
-    ) -> tuple[CasadiExpr, CasadiExpr]:
+    ) -> tuple[ca.SX, ca.SX]:
         """A frame's pose error from a target and its Jacobian with respect to the tangent ``v``.
 
         ``e = [p − p_t; log3(R R_tᵀ)]`` (:func:`pose_error`, world axes) and ``dE/dv =
@@ -451,6 +447,10 @@ class SymbolicModel(DynamicsMethods):
         return f"SymbolicModel({self.name!r}, nq={self.nq}, nv={self.nv})"
 
 
+#: A Robot's mirror in its :class:`~manip.model.context.KernelCache` (key: the model's ``id``).
+MIRRORS: CacheSlot[SymbolicModel] = CacheSlot("symbolic.mirror")
+
+
 def mirror(robot_or_model: Any) -> SymbolicModel:
     """The CasADi mirror of a Robot (cached in ``robot.cache``) or of a bare Pinocchio model.
 
@@ -475,7 +475,7 @@ def mirror(robot_or_model: Any) -> SymbolicModel:
             f"mirror: expected a Robot or a pinocchio.Model, got {type(robot_or_model).__name__}"
         )
     return cache.get_or_build(
-        (CACHE_KEY, id(model)),
+        MIRRORS(id(model)),
         lambda: SymbolicModel(
             model,
             name=str(getattr(robot_or_model, "name", "") or ""),

@@ -10,10 +10,11 @@ generated Functions.
 from __future__ import annotations
 
 import re
-from typing import Any
+from typing import Any, TypeVar, overload
 
 import casadi as ca
 import numpy as np
+from numpy.typing import ArrayLike
 
 from manip.codegen.graph import snap
 from manip.errors import InvalidInput
@@ -21,16 +22,22 @@ from manip.spatial import FloatArray
 
 __all__ = [
     "CasadiExpr",
+    "CasadiType",
     "constant",
     "is_symbolic",
     "as_casadi",
     "numeric_out",
     "same_type",
+    "solve",
     "c_name",
 ]
 
 #: A CasADi matrix expression (``SX`` or ``MX``) or a numeric one (``DM``).
 CasadiExpr = ca.SX | ca.MX | ca.DM
+
+#: One CasADi matrix type, the same wherever it appears in a signature (a function that answers
+#: in kind: ``SX`` for ``SX``, ``MX`` for ``MX``, ``DM`` for ``DM``).
+CasadiType = TypeVar("CasadiType", ca.SX, ca.MX, ca.DM)
 
 
 def constant(values: FloatArray) -> ca.SX:
@@ -44,6 +51,10 @@ def is_symbolic(x: Any) -> bool:
     return isinstance(x, (ca.SX, ca.MX))
 
 
+@overload
+def as_casadi(x: CasadiType, what: str) -> CasadiType: ...
+@overload
+def as_casadi(x: ArrayLike, what: str) -> ca.DM: ...
 def as_casadi(x: Any, what: str) -> CasadiExpr:
     """``x`` unchanged when it is a CasADi matrix, else its numbers as a ``DM``.
 
@@ -74,12 +85,38 @@ def same_type(values: list[CasadiExpr]) -> list[CasadiExpr]:
         InvalidInput: ``SX`` and ``MX`` values mixed.
     """
     if any(isinstance(x, ca.MX) for x in values):
-        if any(isinstance(x, ca.SX) for x in values):
-            raise InvalidInput("cannot mix SX and MX arguments: use one kind of symbols")
-        return [ca.MX(x) for x in values]
+        return [_as_mx(x) for x in values]
     if any(isinstance(x, ca.SX) for x in values):
-        return [ca.SX(x) for x in values]
+        return [_as_sx(x) for x in values]
     return values
+
+
+def solve(A: CasadiExpr, b: CasadiExpr) -> CasadiExpr:
+    """``A⁻¹ b`` (``casadi.solve``) with ``A`` and ``b`` made one type as by :func:`same_type`.
+
+    Raises:
+        InvalidInput: ``SX`` and ``MX`` values mixed.
+    """
+    if isinstance(A, ca.MX) or isinstance(b, ca.MX):
+        return ca.solve(_as_mx(A), _as_mx(b))
+    if isinstance(A, ca.SX) or isinstance(b, ca.SX):
+        return ca.solve(_as_sx(A), _as_sx(b))
+    return ca.solve(A, b)
+
+
+_MIXED = "cannot mix SX and MX arguments: use one kind of symbols"
+
+
+def _as_mx(x: CasadiExpr) -> ca.MX:
+    if isinstance(x, ca.SX):
+        raise InvalidInput(_MIXED)
+    return ca.MX(x)
+
+
+def _as_sx(x: CasadiExpr) -> ca.SX:
+    if isinstance(x, ca.MX):
+        raise InvalidInput(_MIXED)
+    return ca.SX(x)
 
 
 def c_name(text: str) -> str:

@@ -28,7 +28,7 @@ import math
 from abc import ABC, abstractmethod
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, overload
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -456,6 +456,10 @@ class PiecewisePolynomial(Trajectory):
         scaled = c / factor ** powers[:, None, None]
         return PiecewisePolynomial(self._ppoly.x * factor, scaled, self.method)
 
+    @overload
+    def then(self, other: PiecewisePolynomial, *, tol: float = 1e-9) -> PiecewisePolynomial: ...
+    @overload
+    def then(self, other: Trajectory, *, tol: float = 1e-9) -> Trajectory: ...
     def then(self, other: Trajectory, *, tol: float = 1e-9) -> Trajectory:
         if not isinstance(other, PiecewisePolynomial):
             return super().then(other, tol=tol)
@@ -560,7 +564,7 @@ class _Concatenated(Trajectory):
         flat: list[Trajectory] = []
         for part in parts:
             flat.extend(part.parts if isinstance(part, _Concatenated) else [part])
-        self.parts = flat
+        self.parts: list[Trajectory] = flat
         self._starts = np.concatenate([[0.0], np.cumsum([p.duration for p in flat])])
         methods = dict.fromkeys(p.method for p in flat)
         self.method = "+".join(methods)

@@ -310,7 +310,7 @@ def lspb_via(
         traj = parts[0]
         for part in parts[1:]:
             traj = traj.then(part, tol=1e-9 * _scale(theta))
-        return traj  # type: ignore[return-value]
+        return traj
     if exact == "pseudo":
         return _pseudo(theta, vmax_, amax_, durations, duration)
     if durations is None:
@@ -379,7 +379,9 @@ def _raise_if_infeasible(
             )
 
 
-def _pseudo_points(theta: FloatArray, td: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
+def _pseudo_points(
+    theta: FloatArray, td: FloatArray
+) -> tuple[FloatArray, FloatArray, NDArray[np.bool_]]:
     """Waypoints, durations and the pseudo-segment mask with pseudo vias around each via."""
     n = theta.shape[0]
     tau = np.concatenate([[0.0], np.cumsum(td)])

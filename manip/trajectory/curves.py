@@ -9,7 +9,7 @@ cross-track error of :meth:`manip.trajectory.paths.CartesianPath.distance`).
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -79,10 +79,10 @@ class Arc(OriginCurve):
     radial: FloatArray  # start − centre, perpendicular to the axis
     radius: float
     angle: float  # (0, 2π]
+    length: float = field(init=False, repr=False, compare=False)  # radius · angle
 
-    @property
-    def length(self) -> float:  # type: ignore[override]
-        return self.radius * self.angle
+    def __post_init__(self) -> None:
+        self.length = self.radius * self.angle
 
     def evaluate(self, u: FloatArray, order: int) -> FloatArray:
         phi = u / self.radius

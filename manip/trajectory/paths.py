@@ -170,7 +170,7 @@ class CartesianPath(ABC):
             raise InvalidInput(f"side must be 'left' or 'right', got {quote(side)}")
         return np.clip(k, 0, len(self._pieces) - 1)
 
-    def _evaluate(self, s: ArrayLike, order: int, side: str) -> tuple[FloatArray, ...]:
+    def _evaluate(self, s: ArrayLike, order: int, side: str) -> tuple[FloatArray, FloatArray, bool]:
         s, scalar = self._parameter(s)
         index = self._index(s, side)
         if order == 0:
@@ -263,7 +263,8 @@ class LinePath(CartesianPath):
             self._unit = "rad"
         else:
             raise InvalidInput("T_start and T_goal are the same pose: a line needs motion")
-        self._pieces = [_Piece(0.0, length, position, Slerp(T0[:3, :3], w / length))]
+        self._slerp = Slerp(T0[:3, :3], w / length)
+        self._pieces = [_Piece(0.0, length, position, self._slerp)]
         self.T_start = T0
         self.T_goal = T1
 
@@ -276,7 +277,7 @@ class LinePath(CartesianPath):
     @property
     def rotation_angle(self) -> float:
         """Total rotation from start to goal [rad]."""
-        return float(np.linalg.norm(self._pieces[0].rotation.kappa) * self.length)
+        return float(np.linalg.norm(self._slerp.kappa) * self.length)
 
 
 ORIENTATION_MODES = ("hold", "follow", "slerp")
@@ -348,6 +349,7 @@ class ArcPath(CartesianPath):
                     f"R_goal is only used with orientation='slerp', not {quote(orientation)}"
                 )
             rotation = Follow(R0, n, radius) if orientation == "follow" else Slerp(R0, np.zeros(3))
+        self._arc = arc
         self._pieces = [_Piece(0.0, length, arc, rotation)]
         self.orientation = orientation
         self.T_start = T0
@@ -389,22 +391,22 @@ class ArcPath(CartesianPath):
     @property
     def centre(self) -> FloatArray:
         """Centre of the circle [m]."""
-        return self._pieces[0].position.centre.copy()
+        return self._arc.centre.copy()
 
     @property
     def radius(self) -> float:
         """Radius [m]."""
-        return float(self._pieces[0].position.radius)
+        return float(self._arc.radius)
 
     @property
     def axis(self) -> FloatArray:
         """Unit axis (the arc turns positively about it)."""
-        return self._pieces[0].position.axis.copy()
+        return self._arc.axis.copy()
 
     @property
     def angle(self) -> float:
         """Angle of the arc [rad] (positive)."""
-        return float(self._pieces[0].position.angle)
+        return float(self._arc.angle)
 
 
 class ViaPosePath(CartesianPath):

@@ -228,12 +228,12 @@ def lspb(
         T = check_long(t_min, "vmax/amax")
     else:
         check_long_enough(T, t_min)
-    tb = blend_time(a0, a1, T, amax_)
+    tb_all = blend_time(a0, a1, T, amax_)
     for j in range(dof):
-        if not (moving[j] and tb[j] > 0):  # (a move too small to blend is no move)
+        if not (moving[j] and tb_all[j] > 0):  # (a move too small to blend is no move)
             pieces.add(j, 0.0, T, a0[j], 0.0, 0.0)
             continue
-        tbj = T / 2.0 if T - 2.0 * tb[j] <= 1e-12 * T else float(tb[j])
+        tbj = T / 2.0 if T - 2.0 * tb_all[j] <= 1e-12 * T else float(tb_all[j])
         acc = delta[j] / (tbj * (T - tbj))
         _add_lspb(pieces, j, a0[j], a1[j], T, tbj, acc * tbj, acc)
     return pieces.build(T)

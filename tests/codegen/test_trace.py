@@ -20,6 +20,7 @@ from manip.codegen.trace import (
     traced_kind,
 )
 from manip.errors import InvalidInput
+from manip.model.context import KernelCache
 from manip.model.joints import FAMILIES, joint_kind
 
 TOL = 1e-12
@@ -223,7 +224,7 @@ def test_other_joints_are_refused_clearly_and_batch_fk_falls_back(name):
     # The universe's frames and the pose of the universe are still traced.
     assert KinematicTracer(model).joint_pose(0).p == [0.0, 0.0, 0.0]
     # Batch FK: no trace, the reason kept, and the Pinocchio loop gives the right answer.
-    cache: dict = {}
+    cache = KernelCache()
     ev = bf.evaluator(model, fid, cache, jacobian=True)
     assert ev.trace is None and f"has type {name}" in ev.unsupported
     Q = np.array([pin.randomConfiguration(model, -np.ones(model.nq), np.ones(model.nq))] * 3)

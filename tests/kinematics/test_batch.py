@@ -17,6 +17,7 @@ from manip.codegen.trace import UnsupportedJoint, trace_frame
 from manip.description.catalog import ARMS
 from manip.errors import InvalidInput, ManipError
 from manip.kinematics import fk_batch as robot_fk_batch
+from manip.model.context import KernelCache
 from manip.model.load import load
 from manip.model.robot import Robot
 
@@ -58,7 +59,7 @@ def reference(model: pin.Model, frame_id: int, Q: np.ndarray) -> np.ndarray:
     return out
 
 
-def check_all_backends(model: pin.Model, frame_id: int, Q: np.ndarray, cache: dict) -> None:
+def check_all_backends(model: pin.Model, frame_id: int, Q: np.ndarray, cache: KernelCache) -> None:
     ref = reference(model, frame_id, Q)
     for backend in BACKENDS:
         if backend == "compiled" and not HAS_CC:
@@ -107,7 +108,8 @@ def test_the_kinematics_entry_point_uses_the_robot_cache(robots):
     Q = random_q(robot.model, 50, seed=3)
     out = robot_fk_batch(robot, Q)
     np.testing.assert_allclose(out, reference(robot.model, robot.frame_id(), Q), rtol=0, atol=TOL)
-    assert any(isinstance(v, bf.Evaluator) for v in robot.cache.values())
+    key = bf.EVALUATORS(id(robot.model), robot.frame_id(), False)
+    assert isinstance(robot.cache.get(key), bf.Evaluator)
     single = robot_fk_batch(robot, Q[0], "link3")  # one (nq,) row, another frame
     assert single.shape == (1, 4, 4)
     np.testing.assert_allclose(
@@ -277,7 +279,7 @@ def test_no_compiler_auto_uses_numpy_and_compiled_raises(robots, monkeypatch):
                 mp.setenv("CC", "/nonexistent/bin/cc")
             else:
                 mp.setattr(toolchain, "find_compiler", lambda: None)
-            cache: dict = {}  # fresh: no kernel loaded for this model yet
+            cache = KernelCache()  # fresh: no kernel loaded for this model yet
             with warnings.catch_warnings():
                 warnings.simplefilter("error")
                 out = bf.fk_batch(model, fid, Q, cache=cache, backend="auto")
@@ -302,15 +304,15 @@ def test_failing_compiler_auto_falls_back_and_compiled_raises(robots, monkeypatc
     monkeypatch.setenv("MANIP_CACHE_DIR", str(tmp_path))
     monkeypatch.setattr(toolchain, "LIBRARIES", toolchain.LibraryRegistry())
     Q = random_q(model, 300, seed=4)
-    cache: dict = {}
+    cache = KernelCache()
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         out = bf.fk_batch(model, fid, Q, cache=cache, backend="auto")
     np.testing.assert_allclose(out, reference(model, fid, Q), rtol=0, atol=TOL)
     with pytest.raises(bf.CompilationFailed, match="could not build"):
         bf.fk_batch(model, fid, Q, cache=cache, backend="compiled")
-    with pytest.raises(bf.CompilationFailed):  # remembered, also for a new cache dict
-        bf.fk_batch(model, fid, Q, cache={}, backend="compiled")
+    with pytest.raises(bf.CompilationFailed):  # remembered, also for a new cache
+        bf.fk_batch(model, fid, Q, cache=KernelCache(), backend="compiled")
     assert not list((tmp_path / "batch_fk").glob("*.so"))
 
 
@@ -328,7 +330,7 @@ def test_a_library_that_disagrees_with_pinocchio_is_never_used(robots, monkeypat
 
     monkeypatch.setattr(bf, "check_pose_kernel", wrong)
     Q = random_q(model, 300, seed=12)
-    cache: dict = {}
+    cache = KernelCache()
     with pytest.raises(bf.CompilationFailed, match="simulated"):
         bf.fk_batch(model, fid, Q, cache=cache, backend="compiled")
     assert len(checked) == len(bf.C_FLAGS)  # every flag set was tried
@@ -345,7 +347,7 @@ def test_compiled_library_is_cached_on_disk_and_reused(robots, monkeypatch, tmp_
     monkeypatch.setattr(toolchain, "LIBRARIES", toolchain.LibraryRegistry())
     Q = random_q(model, 100, seed=10)
     ref = reference(model, fid, Q)
-    out = bf.fk_batch(model, fid, Q, cache={}, backend="compiled")
+    out = bf.fk_batch(model, fid, Q, cache=KernelCache(), backend="compiled")
     np.testing.assert_allclose(out, ref, rtol=0, atol=TOL)
     libs = list((tmp_path / "batch_fk").glob("fk_*.so"))
     assert len(libs) == 1
@@ -358,11 +360,11 @@ def test_compiled_library_is_cached_on_disk_and_reused(robots, monkeypatch, tmp_
         raise AssertionError("the compiler ran although the library was cached")
 
     monkeypatch.setattr(subprocess, "run", no_compiler)
-    cache: dict = {}
+    cache = KernelCache()
     out = bf.fk_batch(model, fid, Q, cache=cache, backend="compiled")
     np.testing.assert_allclose(out, ref, rtol=0, atol=TOL)
-    ev = next(v for v in cache.values() if isinstance(v, bf.Evaluator))
-    assert ev.library == libs[0]
+    ev = cache.get(bf.EVALUATORS(id(model), fid, False))
+    assert ev is not None and ev.library == libs[0]
 
 
 @needs_cc

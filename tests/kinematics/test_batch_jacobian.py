@@ -15,6 +15,7 @@ from manip.codegen.c_emit import batch_source
 from manip.codegen.trace import UnsupportedJoint, trace_frame
 from manip.description.catalog import ARMS
 from manip.errors import InvalidInput
+from manip.model.context import KernelCache
 from manip.model.load import load
 from manip.model.robot import Robot
 
@@ -71,7 +72,7 @@ def reference(
     return T, J
 
 
-def check_all(model: pin.Model, frame_id: int, Q: np.ndarray, cache: dict) -> None:
+def check_all(model: pin.Model, frame_id: int, Q: np.ndarray, cache: KernelCache) -> None:
     T_ref, J_ref = reference(model, frame_id, Q)
     name = model.frames[frame_id].name
     for backend in BACKENDS:
@@ -215,7 +216,7 @@ def test_each_joint_type_alone_matches_pinocchio(kind):
     joint = model.addJoint(0, make(), placement(rng), "j")
     model.addFrame(pin.Frame("f", joint, placement(rng), pin.FrameType.OP_FRAME))
     Q = random_q(model, 50, seed=3)
-    check_all(model, model.getFrameId("f"), Q, {})
+    check_all(model, model.getFrameId("f"), Q, KernelCache())
 
 
 def test_cos_sin_pairs_are_used_as_given_like_pinocchio(mobile):
@@ -307,13 +308,14 @@ def test_pose_and_jacobian_evaluators_are_cached_separately(robots):
     robot = get(robots, "rpr")
     model, fid = robot.model, robot.frame_id()
     Q = random_q(model, 10, seed=2)
-    cache: dict = {}
+    cache = KernelCache()
     T, _ = bf.jacobian_batch(model, fid, Q, cache=cache)
     # Two compiled kernels (poses; poses and Jacobians): the same formulas, though the C
     # compiler may contract them into fused multiply-adds differently (last-bit differences).
     np.testing.assert_allclose(bf.fk_batch(model, fid, Q, cache=cache), T, rtol=0, atol=1e-15)
-    kinds = sorted(ev.jacobian for ev in cache.values() if isinstance(ev, bf.Evaluator))
-    assert kinds == [False, True]
+    assert cache.slots() == {bf.EVALUATORS.name: 2}
+    evaluators = [cache.get(bf.EVALUATORS(id(model), fid, kind)) for kind in (False, True)]
+    assert [ev.jacobian for ev in evaluators if ev is not None] == [False, True]
     bf.jacobian_batch(model, fid, Q, cache=cache)
     assert len(cache) == 2
 
@@ -346,7 +348,7 @@ def test_no_compiler_auto_uses_numpy_or_the_loop_and_compiled_raises(robots, mon
     Q = random_q(model, bf.SMALL_N_JACOBIAN + 10, seed=2)
     T_ref, J_ref = reference(model, fid, Q)
     monkeypatch.setattr(toolchain, "find_compiler", lambda: None)
-    cache: dict = {}
+    cache = KernelCache()
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         T, J = bf.jacobian_batch(model, fid, Q, cache=cache, backend="auto")
@@ -379,7 +381,7 @@ def test_the_jacobian_kernel_is_verified_against_pinocchio(robots, monkeypatch, 
     monkeypatch.setattr(toolchain, "LIBRARIES", toolchain.LibraryRegistry())
     monkeypatch.setattr(bf, "check_jacobian_kernel", lambda fn, m, f: "disagrees (simulated)")
     Q = random_q(model, 300, seed=12)
-    cache: dict = {}
+    cache = KernelCache()
     with pytest.raises(bf.CompilationFailed, match="simulated"):
         bf.jacobian_batch(model, fid, Q, cache=cache, backend="compiled")
     _, J = bf.jacobian_batch(model, fid, Q, cache=cache, backend="auto")

@@ -12,11 +12,6 @@ from manip.kinematics import dh_frame_poses, fk, fk_batch, frame_poses, link_pos
 RNG = np.random.default_rng(11)
 
 
-@pytest.fixture(scope="module")
-def puma():
-    return manip.load("puma560")
-
-
 def test_fk_defaults_to_the_tool_frame(puma):
     q = RNG.uniform(puma.lower, puma.upper)
     np.testing.assert_allclose(fk(puma, q), fk(puma, q, "tool"))

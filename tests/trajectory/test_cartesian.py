@@ -41,11 +41,6 @@ def P(x: float, y: float, z: float = 0.0) -> np.ndarray:
 
 
 @pytest.fixture(scope="module")
-def puma():
-    return manip.load("puma560")
-
-
-@pytest.fixture(scope="module")
 def planar():
     return manip.load("planar2r")
 

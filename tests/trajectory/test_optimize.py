@@ -9,7 +9,6 @@ import pinocchio as pin
 import pytest
 from refusals import refused
 
-import manip
 from manip.errors import InvalidInput, JointLimitError, ResourceLimitExceeded
 from manip.safety import resource_limits
 from manip.trajectory import optimize
@@ -24,11 +23,6 @@ WAYPOINT_TOL = 1e-9
 #: Kinematic limits hold at dense samples to this relative slack (hull bounds are sufficient
 #: conditions: they hold everywhere, so only rounding is allowed).
 LIMIT_TOL = 1e-9
-
-
-@pytest.fixture(scope="module")
-def panda():
-    return manip.load("panda")
 
 
 @pytest.fixture(scope="module")
@@ -177,11 +171,6 @@ def test_too_short_a_duration_fails_with_a_reason(fastest, waypoints, panda_limi
 
 
 # ---------------------------------------------------------------------- torques
-@pytest.fixture(scope="module")
-def puma():
-    return manip.load("puma560")
-
-
 PUMA_W = np.array(
     [
         [0.0, -0.5, 0.3, 0.0, 0.5, 0.0],
@@ -216,7 +205,7 @@ def test_torque_limits(puma, puma_torque_case) -> None:
     r = optimize_spline(puma, PUMA_W, limits, segments=2, collocation=3)
     assert r.success, r.reason
     assert r.duration > 1.05 * free.duration  # the torque limits bind
-    nlps = puma.cache[ROBOT_CACHE_KEY]  # torque problems are kept with the robot
+    nlps = puma.cache.get(ROBOT_CACHE_KEY)  # torque problems are kept with the robot
     assert isinstance(nlps, NLPCache) and len(nlps) >= 1
     ratio = np.abs(torques(puma, r.trajectory, 4001)).max(axis=0) / effort
     assert ratio.max() <= 1 + 1e-9

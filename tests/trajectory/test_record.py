@@ -20,11 +20,6 @@ from manip.io import write_trajectory
 from manip.safety import resource_limits
 
 
-@pytest.fixture(scope="module")
-def puma():
-    return manip.load("puma560")
-
-
 def run(capsys, *argv):
     code = main([str(a) for a in argv])
     out, err = capsys.readouterr()

@@ -12,7 +12,6 @@ import pinocchio as pin
 import pytest
 from refusals import refused
 
-import manip
 from manip.dynamics import Payload
 from manip.errors import InvalidInput, ResourceLimitExceeded
 from manip.safety import resource_limits
@@ -212,11 +211,6 @@ def test_matches_toppra_on_the_same_path(spline_path) -> None:
 
 
 # ---------------------------------------------------------------------- torque
-@pytest.fixture(scope="module")
-def puma():
-    return manip.load("puma560")
-
-
 def test_path_dynamics_is_rnea(puma) -> None:
     rng = np.random.default_rng(5)
     q = rng.uniform(-1, 1, size=(4, 6))

@@ -100,7 +100,7 @@ def standard_link_transform(theta: float, d: float, a: float, alpha: float) -> F
     )
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, init=False)
 class DHLink:
     """One row of a D-H table.
 
@@ -114,59 +114,61 @@ class DHLink:
         a: Link length [m].
         d: Link offset [m]; for a prismatic joint the constant added to the joint variable.
         theta: Joint angle [rad]; for a revolute joint the constant added to the joint variable.
-        lower: Lower limit of the joint variable [rad] or [m].
-        upper: Upper limit of the joint variable [rad] or [m].
+        lower: Lower limit of the joint variable [rad] or [m] (given as ``None``: ``−π`` for a
+            revolute joint; a prismatic joint needs both limits).
+        upper: Upper limit of the joint variable [rad] or [m] (``None``: ``π``, likewise).
         velocity: Velocity limit [rad/s] or [m/s], or ``None``.
         effort: Effort limit [N·m] or [N], or ``None``.
         name: Joint name; ``None`` lets the table name it ``joint{i}``.
     """
 
-    joint: str = "revolute"
-    alpha: float = 0.0
-    a: float = 0.0
-    d: float = 0.0
-    theta: float = 0.0
-    lower: float | None = None
-    upper: float | None = None
-    velocity: float | None = None
-    effort: float | None = None
-    name: str | None = None
+    joint: str
+    alpha: float
+    a: float
+    d: float
+    theta: float
+    lower: float
+    upper: float
+    velocity: float | None
+    effort: float | None
+    name: str | None
 
-    def __post_init__(self) -> None:
-        if self.joint not in JOINT_TYPES:
+    def __init__(
+        self,
+        joint: str = "revolute",
+        alpha: float = 0.0,
+        a: float = 0.0,
+        d: float = 0.0,
+        theta: float = 0.0,
+        lower: float | None = None,
+        upper: float | None = None,
+        velocity: float | None = None,
+        effort: float | None = None,
+        name: str | None = None,
+    ) -> None:
+        if joint not in JOINT_TYPES:
             raise InvalidDHTable(
-                f"unknown joint type {quote(self.joint)} (valid: {', '.join(JOINT_TYPES)})"
+                f"unknown joint type {quote(joint)} (valid: {', '.join(JOINT_TYPES)})"
             )
-        for key in ("alpha", "a", "d", "theta", "lower", "upper", "velocity", "effort"):
-            value = getattr(self, key)
-            if value is None:
-                continue
-            if isinstance(value, bool) or not isinstance(value, (int, float, np.floating)):
-                raise InvalidDHTable(f"{key}: expected a number, got {quote(value)}")
-            if not math.isfinite(value):
-                raise InvalidDHTable(f"{key}: must be finite, got {quote(value)}")
-            is_length = key in ("a", "d") or (
-                key in ("lower", "upper", "velocity") and self.joint == "prismatic"
-            )
-            if is_length and abs(value) > MAX_LENGTH:
-                raise InvalidDHTable(
-                    f"{key}: {value:g} m is beyond ±{MAX_LENGTH:g} m (a length in other units? "
-                    "set units.length)"
-                )
-            object.__setattr__(self, key, float(value))
-        if self.joint == "revolute":
-            if self.lower is None:
-                object.__setattr__(self, "lower", -math.pi)
-            if self.upper is None:
-                object.__setattr__(self, "upper", math.pi)
-        elif self.lower is None or self.upper is None:
+        given = {"alpha": alpha, "a": a, "d": d, "theta": theta, "lower": lower, "upper": upper}
+        given.update(velocity=velocity, effort=effort)
+        numbers = {k: None if v is None else _number(k, v, joint) for k, v in given.items()}
+        low, high = numbers["lower"], numbers["upper"]
+        if joint == "revolute":
+            low = -math.pi if low is None else low
+            high = math.pi if high is None else high
+        elif low is None or high is None:
             raise InvalidDHTable("a prismatic joint must have both limits 'lower' and 'upper'")
-        if self.lower > self.upper:
-            raise InvalidDHTable(f"lower limit {self.lower:g} is above upper limit {self.upper:g}")
+        if low > high:
+            raise InvalidDHTable(f"lower limit {low:g} is above upper limit {high:g}")
         for key in ("velocity", "effort"):
-            value = getattr(self, key)
-            if value is not None and value <= 0:
-                raise InvalidDHTable(f"{key} limit must be positive, got {value:g}")
+            limit = numbers[key]
+            if limit is not None and limit <= 0:
+                raise InvalidDHTable(f"{key} limit must be positive, got {limit:g}")
+        fields: dict[str, object] = {"joint": joint, **numbers, "lower": low, "upper": high}
+        fields["name"] = name
+        for key, field_value in fields.items():  # in the order of the fields
+            object.__setattr__(self, key, field_value)
 
     @property
     def is_revolute(self) -> bool:
@@ -187,6 +189,25 @@ MAX_LENGTH = 1e4
 MAX_DESCRIPTION = 20_000
 #: Characters of a robot's or joint's name at most.
 MAX_NAME = 200
+
+
+def _number(key: str, value: object, joint: str) -> float:
+    """A link's numeric value ``key`` checked (a finite number, a length within
+    :data:`MAX_LENGTH`) and as a float."""
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.floating)):
+        raise InvalidDHTable(f"{key}: expected a number, got {quote(value)}")
+    number = float(value)
+    if not math.isfinite(number):
+        raise InvalidDHTable(f"{key}: must be finite, got {quote(value)}")
+    is_length = key in ("a", "d") or (
+        key in ("lower", "upper", "velocity") and joint == "prismatic"
+    )
+    if is_length and abs(number) > MAX_LENGTH:
+        raise InvalidDHTable(
+            f"{key}: {value:g} m is beyond ±{MAX_LENGTH:g} m (a length in other units? "
+            "set units.length)"
+        )
+    return number
 
 
 def _check_name(text: str, what: str) -> None:

@@ -190,8 +190,9 @@ class Layout:
         )
         self.bodies = [LinkShapes(self.rb[i]) for i in range(n + 1)]
         for j in range(1, n + 1):
-            if self.housing[j] is not None:
-                self.bodies[j].cylinder(self.housing[j], "joint")
+            housing = self.housing[j]
+            if housing is not None:
+                self.bodies[j].cylinder(housing, "joint")
         self._base(options.base_height)
         self._prismatic()
         self._rods()
@@ -257,6 +258,12 @@ class Layout:
             return [A, apply(self.T[i], self.span_extra[i + 1] * Z_AXIS)]
         return normal_path(A, self.T[i], self.c[i + 1])
 
+    def _grouped_housing(self, j: int) -> Cylinder:
+        """The housing of joint ``j`` of a knuckle group (a revolute joint: it has one)."""
+        housing = self.housing[j]
+        assert housing is not None, f"joint {j} of a knuckle has no housing"
+        return housing
+
     def _knuckles(self) -> None:
         """Group joints with coincident anchors; nest the later housings; collar a roll joint."""
         n, rev, rb = self.n, self.rev, self.rb
@@ -282,7 +289,7 @@ class Layout:
             length = norm(incoming[-1] - incoming[-2]) if len(incoming) >= 2 else 0.0
             if length > EPS:
                 d = self.T[a - 1][:3, :3].T @ ((incoming[-1] - incoming[-2]) / length)
-                knuckle = self.housing[a + 1].moved(self.T[a])
+                knuckle = self._grouped_housing(a + 1).moved(self.T[a])
                 setback = knuckle.extent(Z_AXIS) + COLLAR_GAP * rb[a]
                 collar = 2.0 * HOUSING * rb[a]
                 if is_parallel(d) and length > setback + collar + 0.5 * rb[a]:
@@ -334,7 +341,7 @@ class Layout:
                         hi = min(hi, self.c[n] + rb[n - 1])
             previous = self.housing.get(n - 1)
             if n >= 2 and previous is not None and n not in self.nested:
-                prev = previous.moved(np.linalg.inv(self.T[n - 1]))
+                prev = previous.moved(np.asarray(np.linalg.inv(self.T[n - 1]), dtype=np.float64))
                 q = prev.centre
                 if off_axis(q) < 0.1 * rb[n]:  # the previous knuckle is on this axis
                     clear = prev.extent(Z_AXIS) + rb[n - 1]
@@ -361,7 +368,7 @@ class Layout:
                 long = [norm(T[:3, 3]) for T in self.T[1:]]
                 long = [x for x in long if x > 2.0 * HOUSING * r]
                 top = -(long[0] if long else 2.0 * HOUSING * r)
-                to_body = np.linalg.inv(T0)
+                to_body = np.asarray(np.linalg.inv(T0), dtype=np.float64)
                 self.bodies[1].rod(apply(to_body, bottom * Z_AXIS), apply(to_body, top * Z_AXIS))
         h = base_height if base_height is not None else 2.0 * r
         self.bodies[0].cylinder(
@@ -436,7 +443,7 @@ class Layout:
                 self.bodies[i].rod(p0, p1)
             if i in self.collars:  # the roll link from its collar to the knuckle
                 stub = [self.collars[i] * Z_AXIS, np.zeros(3)]
-                knuckle = self.housing[i + 1].moved(self.T[i])
+                knuckle = self._grouped_housing(i + 1).moved(self.T[i])
                 solids: list[Solid] = [knuckle]
                 if any(m > i + 1 for m in self.group_of[i] if m in self.nested):
                     # links beyond the knuckle leave from inside it: stop at its surface

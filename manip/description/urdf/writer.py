@@ -115,7 +115,8 @@ def table_to_urdf(table: DHTable, options: URDFOptions | None = None) -> yourdfp
         links.append(yourdfpy.Link(name=f"dh_frame{i + 1}"))
         joints.append(_fixed(f"dh_frame{i + 1}_fixed", child, f"dh_frame{i + 1}", dh_offsets[i]))
 
-    flange = layout.flange.moved(np.linalg.inv(tool_origin))  # in the tool frame
+    to_tool = np.asarray(np.linalg.inv(tool_origin), dtype=np.float64)
+    flange = layout.flange.moved(to_tool)  # in the tool frame
     tool = LinkShapes(layout.rb[n])
     tool.cylinder(flange, "tool")
     links.append(_link("tool", tool.shapes, density))

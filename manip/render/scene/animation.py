@@ -27,7 +27,7 @@ from manip.safety import quote
 from manip.spatial import FloatArray
 
 if TYPE_CHECKING:
-    from typing_extensions import Self
+    from typing import Self
 
 
 class AnimationRoot:

@@ -22,7 +22,7 @@ from manip.render.scene.checks import positive, rgba, safe_name
 from manip.spatial import FloatArray
 
 if TYPE_CHECKING:
-    from typing_extensions import Self
+    from typing import Self
 
 
 class ArmDrawing(SceneBase):

@@ -21,7 +21,7 @@ from manip.render.scene.checks import rgba, safe_name
 from manip.render.scene.options import OBSTACLE_COLOR
 
 if TYPE_CHECKING:
-    from typing_extensions import Self
+    from typing import Self
 
 
 class ObstacleDrawing(SceneBase):

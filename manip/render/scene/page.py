@@ -25,7 +25,7 @@ from manip.safety import write_text
 from manip.spatial import FloatArray
 
 if TYPE_CHECKING:
-    from typing_extensions import Self
+    from typing import Self
 
 
 class PageOutput(SceneBase):

@@ -21,7 +21,7 @@ from manip.render.scene.options import COLOR_BY, CUTS
 from manip.spatial import FloatArray
 
 if TYPE_CHECKING:
-    from typing_extensions import Self
+    from typing import Self
 
 #: Legend titles of the measures a workspace can be coloured by.
 TITLES = {

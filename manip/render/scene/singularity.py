@@ -23,7 +23,7 @@ from manip.render.scene.options import DRAWABLE_TASKS, ELLIPSOID_COLOR, SINGULAR
 from manip.spatial import FloatArray
 
 if TYPE_CHECKING:
-    from typing_extensions import Self
+    from typing import Self
 
 
 class SingularityDrawing(SceneBase):

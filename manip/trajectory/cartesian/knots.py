@@ -49,7 +49,7 @@ def knot_parameters(
     counts = [max(1, math.ceil(finite_count(float(b - a) / step) - 1e-9)) for a, b in spans]
     check_knots(robot, float(sum(counts)) + 1.0, f"step {step:.3g} {path.unit}")
     parts = [np.linspace(a, b, n + 1)[:-1] for (a, b), n in zip(spans, counts)]
-    parts.append([L])
+    parts.append(np.array([L]))
     return np.concatenate(parts)
 
 

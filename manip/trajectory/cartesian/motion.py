@@ -276,16 +276,17 @@ def cartesian_trajectory(
                     )
                 )
     good = knots_[:usable]
-    jp = ctx.joint_path(good) if len(good) >= 2 else None
+    good_path = ctx.joint_path(good) if len(good) >= 2 else None
     trajectory = partial = None
-    if jp is not None:
+    if good_path is not None:
+        kind = f"cartesian-{path.kind}"
         if usable == len(knots_):
-            trajectory = TimeParameterized(jp, timing, f"cartesian-{path.kind}")
+            trajectory = TimeParameterized(good_path, timing, kind)
         else:
             t_end = float(times_of(timing, np.array([good[-1].s]))[0])
             if t_end > 0:
-                partial = TimeParameterized(jp, truncated(timing, t_end), f"cartesian-{path.kind}")
-    result = _result(ctx, timing, knots_, good, trajectory, partial, jp)
+                partial = TimeParameterized(good_path, truncated(timing, t_end), kind)
+    result = _result(ctx, timing, knots_, good, trajectory, partial, good_path)
     problems += singularity_problems(ctx, good, timing, singular_tol)
     motion = trajectory if trajectory is not None else partial
     if motion is not None:

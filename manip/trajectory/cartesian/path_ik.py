@@ -81,7 +81,8 @@ class PathContext:
         self.fid = robot.frame_id(frame)
         self.position_only = position_only
         self.tolerance = tolerance
-        self.ik_options = {
+        self.seed = seed
+        self.ik_options: dict[str, Any] = {
             "tol_position": ik_tolerance,
             "tol_orientation": ik_tolerance,
             "position_only": position_only,
@@ -102,9 +103,9 @@ class PathContext:
         )
         return bool(ok and self.robot.limit_violation(res.q) == "")
 
-    def solve(self, T: FloatArray, q0: FloatArray, **options: Any) -> Any:
+    def solve(self, T: FloatArray, q0: FloatArray | None, **options: Any) -> Any:
         """IK of pose ``T`` from ``q0`` with the knots' options (``options`` override them);
-        its time is added to ``ik_time``."""
+        its time is added to ``ik_time``; ``q0`` ``None`` for IK's own starts."""
         from manip import ik
 
         res = ik.solve(self.robot, T, frame=self.frame, q0=q0, **{**self.ik_options, **options})

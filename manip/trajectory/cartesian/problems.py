@@ -49,7 +49,7 @@ def classify(ctx: PathContext, k: int, knot: Knot, q_ref: FloatArray) -> dict[st
     if ctx.accepted(other):
         at_limit = _joints_at_limit(robot, knot.result.q)
         return {"kind": "branch-change", "q": other.q, "at_limit": at_limit}
-    rng = np.random.default_rng(ctx.ik_options["seed"] + k)
+    rng = np.random.default_rng(ctx.seed + k)
     seeds = np.vstack([q_ref[None], random_starts(robot, rng, 31)])
     targets = np.repeat(knot.T[None], seeds.shape[0], axis=0)
     out = dls_batch(

@@ -16,6 +16,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
+from manip.model.context import CacheKey, CacheSlot
 from manip.trajectory.optimize.nlp import SplineNLP
 from manip.trajectory.optimize.problem import SplineProblem
 
@@ -27,6 +28,7 @@ __all__ = [
     "CACHE_SIZE",
     "KINEMATIC_NLPS",
     "ROBOT_CACHE_KEY",
+    "ROBOT_NLPS",
     "DynamicsKey",
     "NLPCache",
     "NLPKey",
@@ -39,8 +41,6 @@ __all__ = [
 CACHE_SIZE = 32
 #: NLPs estimated (:func:`~.nlp.nlp_bytes`) above this are solved but not kept in a cache.
 CACHE_BYTES = 256 * 2**20
-#: The key of a robot's :class:`NLPCache` in ``robot.cache``.
-ROBOT_CACHE_KEY = ("manip.trajectory.optimize", "nlp")
 
 
 @dataclass(frozen=True)
@@ -143,6 +143,11 @@ class NLPCache:
 
 #: The NLPs of kinematic problems (without a robot's dynamics).
 KINEMATIC_NLPS = NLPCache()
+
+#: A robot's :class:`NLPCache` (problems with its dynamics), in its kernel cache.
+ROBOT_NLPS: CacheSlot[NLPCache] = CacheSlot("trajectory.optimize.nlps")
+#: The key of a robot's :class:`NLPCache` in ``robot.cache`` (the slot has one entry).
+ROBOT_CACHE_KEY: CacheKey[NLPCache] = ROBOT_NLPS()
 
 
 def clear_cache() -> None:

@@ -21,6 +21,7 @@ from typing import TYPE_CHECKING, Any
 
 import casadi as ca
 import numpy as np
+from numpy.typing import ArrayLike
 
 from manip.safety import require_count, require_memory
 from manip.spatial import FloatArray
@@ -62,8 +63,12 @@ DENSE_BYTES = 7 * 8
 def nlp_bytes(n: int, dof: int, torque_points: int) -> float:
     """Bytes an :func:`optimize_spline` NLP with ``n`` control points per joint and
     ``torque_points`` collocation points takes (see :data:`NLP_BYTES`)."""
-    n, dof = float(n), float(dof)
-    return NLP_BYTES * n * dof + TORQUE_POINT_BYTES * dof * torque_points + DENSE_BYTES * n * n
+    points, joints = float(n), float(dof)
+    return (
+        NLP_BYTES * points * joints
+        + TORQUE_POINT_BYTES * joints * torque_points
+        + DENSE_BYTES * points * points
+    )
 
 
 def check_nlp(n: int, dof: int, M: int, torque_points: int, ipopt: dict[str, Any]) -> float:
@@ -122,7 +127,7 @@ class SplineNLP:
     def pack(self, C: FloatArray, z: float, sig: FloatArray) -> FloatArray:
         """The variables of control points ``C`` (n, dof), duration scale ``z`` and interior
         waypoint parameters ``sig`` (used with free times only)."""
-        parts = [C[3 : self.n - 3].reshape(-1, order="F"), [z]]
+        parts: list[ArrayLike] = [C[3 : self.n - 3].reshape(-1, order="F"), [z]]
         if self.free_times:
             parts.append(sig)
         return np.concatenate(parts)
@@ -132,7 +137,7 @@ class SplineNLP:
     ) -> FloatArray:
         """The parameters: waypoints ``W`` (M, dof), initial duration ``T0`` [s], interior
         waypoint parameters ``sig`` (fixed times only), time weight and objective scale."""
-        parts = [] if self.free_times else [sig]
+        parts: list[ArrayLike] = [] if self.free_times else [sig]
         parts += [W[0], W[-1], [T0, weight, fscale]]
         return np.concatenate(parts)
 
@@ -227,7 +232,7 @@ def build_nlp(
         integral = jerk_integral(tk, P3, p, beta, S, T)
     f = objective_expression(objective, z, integral, T, weight, fscale)
     objective_fn = ca.Function("f", [x, par], [f * fscale])
-    options = {"print_time": False, "ipopt": dict(ipopt)}
+    options: dict[str, Any] = {"print_time": False, "ipopt": dict(ipopt)}
     solver = ca.nlpsol("spline", "ipopt", {"x": x, "p": par, "f": f, "g": g_all}, options)
     return SplineNLP(
         solver=solver,

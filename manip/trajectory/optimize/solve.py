@@ -13,6 +13,7 @@ import time
 from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from manip.spatial import FloatArray
 from manip.trajectory.limits import LimitCheck, Limits
@@ -178,8 +179,8 @@ def _variable_bounds(
 ) -> tuple[FloatArray, FloatArray]:
     """``(lbx, ubx)``: the control points inside the position limits, the duration scale in
     ``[z_lo, z_hi]`` and free waypoint parameters in [0, 1]."""
-    lbx = [np.repeat(np.maximum(limits.lower, -1e19), nlp.n_free), [z_lo]]
-    ubx = [np.repeat(np.minimum(limits.upper, 1e19), nlp.n_free), [z_hi]]
+    lbx: list[ArrayLike] = [np.repeat(np.maximum(limits.lower, -1e19), nlp.n_free), [z_lo]]
+    ubx: list[ArrayLike] = [np.repeat(np.minimum(limits.upper, 1e19), nlp.n_free), [z_hi]]
     if nlp.free_times:
         lbx.append(np.zeros(nlp.M - 2))
         ubx.append(np.ones(nlp.M - 2))
