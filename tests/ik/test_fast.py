@@ -10,6 +10,8 @@ import warnings
 import numpy as np
 import pinocchio as pin
 import pytest
+from compilers import HAS_CC, needs_cc
+from models import pinocchio_poses
 
 from manip.codegen import toolchain
 from manip.codegen.c_emit import c_point_statements
@@ -19,22 +21,9 @@ from manip.ik import fast as K
 from manip.ik.fast import build
 from manip.ik.fast.solver import solver_for
 from manip.model.context import KernelCache
-from manip.model.robot import Robot, load
+from manip.model.robot import Robot
 
-HAS_CC = toolchain.find_compiler() is not None
-needs_cc = pytest.mark.skipif(not HAS_CC, reason="no C compiler")
 BACKENDS = ("compiled", "numpy") if HAS_CC else ("numpy",)
-
-
-@pytest.fixture(scope="module")
-def robots() -> dict[str, Robot]:
-    return {}
-
-
-def get(robots: dict[str, Robot], name: str) -> Robot:
-    if name not in robots:
-        robots[name] = load(name)
-    return robots[name]
 
 
 def box(model: pin.Model) -> tuple[np.ndarray, np.ndarray]:
@@ -47,7 +36,9 @@ def box(model: pin.Model) -> tuple[np.ndarray, np.ndarray]:
 
 
 def random_q(model: pin.Model, n: int, rng: np.random.Generator) -> np.ndarray:
-    """Configurations inside the limits (±π where unbounded), unit (cos, sin) pairs."""
+    """Configurations inside the limits (±π where unbounded), unit (cos, sin) pairs: one
+    uniform draw over the box, then the pairs' angles (not ``models.random_q``, which draws
+    joint by joint from a seed; these tests' numbers come from this order)."""
     lo, hi = box(model)
     Q = rng.uniform(lo, hi, (n, model.nq))
     for joint in list(model.joints)[1:]:
@@ -57,15 +48,6 @@ def random_q(model: pin.Model, n: int, rng: np.random.Generator) -> np.ndarray:
             angle = rng.uniform(-np.pi, np.pi, n)
             Q[:, i], Q[:, i + 1] = np.cos(angle), np.sin(angle)
     return Q
-
-
-def fk(model: pin.Model, frame_id: int, Q: np.ndarray) -> np.ndarray:
-    data = model.createData()
-    out = np.empty((Q.shape[0], 4, 4))
-    for i, q in enumerate(Q):
-        pin.forwardKinematics(model, data, q)
-        out[i] = pin.updateFramePlacement(model, data, frame_id).homogeneous
-    return out
 
 
 def limited(model: pin.Model) -> np.ndarray:
@@ -79,7 +61,7 @@ def limited(model: pin.Model) -> np.ndarray:
 
 def pinocchio_errors(model, frame_id, Q, targets) -> tuple[np.ndarray, np.ndarray]:
     """Position [m] and orientation [rad] errors by Pinocchio FK and pin.log3."""
-    T = fk(model, frame_id, Q)
+    T = pinocchio_poses(model, frame_id, Q)
     pos = np.linalg.norm(targets[:, :3, 3] - T[:, :3, 3], axis=1)
     ang = np.array(
         [np.linalg.norm(pin.log3(a[:3, :3] @ b[:3, :3].T)) for a, b in zip(targets, T)]
@@ -195,6 +177,8 @@ def reference_dls(
 
 
 # ---------------------------------------------------------------------- a mobile manipulator
+# Not the suite's ``every_joint`` robot: a short chain with limits set for the solver (and no
+# unsupported spherical branch), seeded on its own.
 @pytest.fixture(scope="module")
 def mobile() -> Robot:
     """Planar base, a continuous joint, revolute and prismatic joints: every integration rule."""
@@ -228,10 +212,10 @@ def solve(robot, targets, q0, **kw):
      ("planar2r", True), ("scara", False)],
 )
 def test_reachable_targets_converge_and_pinocchio_agrees(robots, name, position_only):
-    robot = get(robots, name)
+    robot = robots[name]
     model, fid = robot.model, robot.frame_id()
     rng = np.random.default_rng(len(name))
-    targets = fk(model, fid, random_q(model, 25, rng))
+    targets = pinocchio_poses(model, fid, random_q(model, 25, rng))
     seeds = 64
     rows = np.repeat(targets, seeds, axis=0)
     res = solve(
@@ -255,7 +239,7 @@ def test_reachable_targets_converge_and_pinocchio_agrees(robots, name, position_
 def test_the_mobile_manipulator_converges_with_continuous_and_planar_joints(mobile):
     model, fid = mobile.model, mobile.frame_id()
     rng = np.random.default_rng(4)
-    targets = np.repeat(fk(model, fid, random_q(model, 15, rng)), 8, axis=0)
+    targets = np.repeat(pinocchio_poses(model, fid, random_q(model, 15, rng)), 8, axis=0)
     groups = np.repeat(np.arange(15), 8)
     for backend in BACKENDS:
         q0 = random_q(model, len(targets), rng)
@@ -271,14 +255,14 @@ def test_the_mobile_manipulator_converges_with_continuous_and_planar_joints(mobi
 # ---------------------------------------------------------------------- joint limits
 @pytest.mark.parametrize("backend", BACKENDS)
 def test_every_returned_q_is_inside_the_limits(robots, backend):
-    robot = get(robots, "erd:panda")
+    robot = robots["erd:panda"]
     model, fid = robot.model, robot.frame_id()
     rng = np.random.default_rng(9)
     center = 0.5 * (robot.lower + robot.upper)
     lower = center - 0.3 * (robot.upper - robot.lower)  # narrower than the model's
     upper = center + 0.3 * (robot.upper - robot.lower)
     upper[0] = np.inf  # infinite limits are allowed
-    targets = fk(model, fid, random_q(model, 60, rng))
+    targets = pinocchio_poses(model, fid, random_q(model, 60, rng))
     q0 = random_q(model, 60, rng) + rng.normal(scale=3.0, size=(60, model.nq))  # many outside
     res = solve(robot, targets, q0, lower=lower, upper=upper, backend=backend, max_iter=60)
     assert np.all(res.q >= lower) and np.all(res.q <= upper)
@@ -292,11 +276,11 @@ def test_every_returned_q_is_inside_the_limits(robots, backend):
 @pytest.mark.parametrize("backend", BACKENDS)
 def test_a_target_behind_a_limit_is_reached_at_the_limit(robots, backend):
     """A joint pinned at its limit by the clamping loop; the others still solve the pose."""
-    robot = get(robots, "erd:panda")
+    robot = robots["erd:panda"]
     model, fid = robot.model, robot.frame_id()
     q_target = 0.5 * (robot.lower + robot.upper)
     q_target[3] = robot.upper[3]  # elbow exactly at its upper limit
-    targets = fk(model, fid, q_target[None])
+    targets = pinocchio_poses(model, fid, q_target[None])
     q0 = q_target.copy()
     q0[[0, 1, 2, 4]] += 0.2
     res = solve(robot, targets, q0[None], backend=backend)
@@ -307,10 +291,10 @@ def test_a_target_behind_a_limit_is_reached_at_the_limit(robots, backend):
 # ---------------------------------------------------------------------- unreachable
 @pytest.mark.parametrize("backend", BACKENDS)
 def test_unreachable_targets_report_not_converged_with_finite_errors(robots, backend):
-    robot = get(robots, "puma560")
+    robot = robots["puma560"]
     model, fid = robot.model, robot.frame_id()
     rng = np.random.default_rng(2)
-    targets = fk(model, fid, random_q(model, 8, rng))
+    targets = pinocchio_poses(model, fid, random_q(model, 8, rng))
     targets[:, :3, 3] *= 20.0  # 10 m and more away
     res = solve(robot, targets, random_q(model, 8, rng), backend=backend, max_iter=300)
     assert not res.converged.any()
@@ -328,7 +312,7 @@ def agreement(robot, n, seed, **kw):
     1/λ², so their final q may differ by more; their decisions still agree.)"""
     model, fid = robot.model, robot.frame_id()
     rng = np.random.default_rng(seed)
-    targets = fk(model, fid, random_q(model, n, rng))
+    targets = pinocchio_poses(model, fid, random_q(model, n, rng))
     q0 = random_q(model, n, rng)
     ref = reference_dls(model, fid, targets, q0, robot.lower, robot.upper, **kw)
     for backend in BACKENDS:
@@ -345,19 +329,19 @@ def agreement(robot, n, seed, **kw):
 
 @pytest.mark.parametrize("name", ["puma560", "erd:panda"])
 def test_backends_follow_the_reference_algorithm(robots, name):
-    ref = agreement(get(robots, name), 30, 5, max_iter=25)
+    ref = agreement(robots[name], 30, 5, max_iter=25)
     assert (ref[4] == K.CONVERGED).any() and (ref[4] != K.CONVERGED).any()
 
 
 def test_backends_follow_the_reference_with_weights_and_tolerances(robots):
     agreement(
-        get(robots, "erd:ur5"), 25, 6, max_iter=30, weights=[1, 1, 1, 0.3, 0.3, 0.3],
+        robots["erd:ur5"], 25, 6, max_iter=30, weights=[1, 1, 1, 0.3, 0.3, 0.3],
         tol_position=1e-8, tol_orientation=1e-5, lambda0=0.1, lambda_scale=3.0,
     )
 
 
 def test_backends_follow_the_reference_in_position_only_mode(robots):
-    ref = agreement(get(robots, "planar2r"), 30, 7, position_only=True, max_iter=30)
+    ref = agreement(robots["planar2r"], 30, 7, position_only=True, max_iter=30)
     assert (ref[4] == K.CONVERGED).mean() > 0.5
 
 
@@ -368,10 +352,10 @@ def test_backends_follow_the_reference_on_the_mobile_manipulator(mobile):
 # ---------------------------------------------------------------------- groups, sizes
 @pytest.mark.parametrize("backend", BACKENDS)
 def test_groups_stop_at_the_first_success(robots, backend):
-    robot = get(robots, "erd:ur5")
+    robot = robots["erd:ur5"]
     model, fid = robot.model, robot.frame_id()
     rng = np.random.default_rng(11)
-    targets = np.repeat(fk(model, fid, random_q(model, 6, rng)), 10, axis=0)
+    targets = np.repeat(pinocchio_poses(model, fid, random_q(model, 6, rng)), 10, axis=0)
     q0 = random_q(model, 60, rng)
     groups = np.repeat(np.arange(6) * 1000, 10)  # sparse labels are fine
     groups[-10:] = -1  # no group: every row solved
@@ -404,14 +388,14 @@ def test_groups_stop_at_the_first_success(robots, backend):
 
 @pytest.mark.parametrize("backend", BACKENDS)
 def test_zero_and_one_row(robots, backend):
-    robot = get(robots, "puma560")
+    robot = robots["puma560"]
     model, fid = robot.model, robot.frame_id()
     res = solve(robot, np.zeros((0, 4, 4)), np.zeros((0, 6)), backend=backend)
     assert res.q.shape == (0, 6) and res.converged.shape == res.iterations.shape == (0,)
     assert res.status.dtype == np.int8 and res.iterations.dtype == np.int64
     rng = np.random.default_rng(1)
     q_target = random_q(model, 1, rng)
-    target = fk(model, fid, q_target)
+    target = pinocchio_poses(model, fid, q_target)
     res = solve(robot, target, q_target + 0.05, backend=backend)
     assert res.q.shape == (1, 6) and res.converged[0] and res.backend == backend
     res = solve(robot, target, q_target, backend=backend, max_iter=0)
@@ -422,10 +406,10 @@ def test_zero_and_one_row(robots, backend):
 
 
 def test_inputs_are_not_modified_and_layouts_are_accepted(robots):
-    robot = get(robots, "erd:ur5")
+    robot = robots["erd:ur5"]
     model, fid = robot.model, robot.frame_id()
     rng = np.random.default_rng(3)
-    targets = np.asfortranarray(fk(model, fid, random_q(model, 5, rng)))
+    targets = np.asfortranarray(pinocchio_poses(model, fid, random_q(model, 5, rng)))
     q0 = np.asfortranarray(random_q(model, 5, rng))
     t_copy, q_copy = targets.copy(), q0.copy()
     a = solve(robot, targets, q0)
@@ -462,7 +446,7 @@ def test_log3_is_exact_near_zero_and_pi():
 
 @needs_cc
 def test_compiled_log3_and_pose_entry_points_match(robots):
-    robot = get(robots, "erd:panda")
+    robot = robots["erd:panda"]
     library = solver_for(robot.model, robot.frame_id(), robot.cache).compiled()
     rng = np.random.default_rng(1)
     axes = rng.normal(size=(50, 3))
@@ -477,10 +461,11 @@ def test_compiled_log3_and_pose_entry_points_match(robots):
 
 # ---------------------------------------------------------------------- fallbacks
 def test_no_compiler_auto_uses_numpy_and_compiled_raises(robots, monkeypatch):
-    robot = get(robots, "puma560")
+    robot = robots["puma560"]
     model, fid = robot.model, robot.frame_id()
     rng = np.random.default_rng(4)
-    targets, q0 = fk(model, fid, random_q(model, 10, rng)), random_q(model, 10, rng)
+    targets = pinocchio_poses(model, fid, random_q(model, 10, rng))
+    q0 = random_q(model, 10, rng)
     monkeypatch.setattr(toolchain, "find_compiler", lambda: None)
     cache = KernelCache()
     kw = dict(cache=cache, lower=robot.lower, upper=robot.upper)
@@ -494,14 +479,15 @@ def test_no_compiler_auto_uses_numpy_and_compiled_raises(robots, monkeypatch):
 
 
 def test_cc_naming_a_missing_program_falls_back(robots, monkeypatch):
-    robot = get(robots, "planar3r")
+    robot = robots["planar3r"]
     monkeypatch.setenv("CC", "/nonexistent/bin/cc")
     cache = KernelCache()
     rng = np.random.default_rng(5)
     model, fid = robot.model, robot.frame_id()
+    targets = pinocchio_poses(model, fid, random_q(model, 3, rng))
+    q0 = random_q(model, 3, rng)
     res = K.dls_batch(
-        model, fid, fk(model, fid, random_q(model, 3, rng)), random_q(model, 3, rng),
-        cache=cache, lower=robot.lower, upper=robot.upper,
+        model, fid, targets, q0, cache=cache, lower=robot.lower, upper=robot.upper
     )
     assert res.backend == "numpy"
     with pytest.raises(CompilerNotFound, match="nonexistent"):
@@ -510,11 +496,9 @@ def test_cc_naming_a_missing_program_falls_back(robots, monkeypatch):
 
 
 @needs_cc
-def test_a_library_failing_verification_is_never_used(robots, monkeypatch, tmp_path):
-    robot = get(robots, "planar3r")
+def test_a_library_failing_verification_is_never_used(robots, monkeypatch, fresh_cache):
+    robot = robots["planar3r"]
     model, fid = robot.model, robot.frame_id()
-    monkeypatch.setenv("MANIP_CACHE_DIR", str(tmp_path))
-    monkeypatch.setattr(toolchain, "LIBRARIES", toolchain.LibraryRegistry())
     checked = []
 
     def wrong(library, model, frame_id, plan):
@@ -524,7 +508,8 @@ def test_a_library_failing_verification_is_never_used(robots, monkeypatch, tmp_p
     monkeypatch.setattr(build, "verify_library", wrong)
     cache = KernelCache()
     rng = np.random.default_rng(6)
-    targets, q0 = fk(model, fid, random_q(model, 4, rng)), random_q(model, 4, rng)
+    targets = pinocchio_poses(model, fid, random_q(model, 4, rng))
+    q0 = random_q(model, 4, rng)
     kw = dict(cache=cache, lower=robot.lower, upper=robot.upper)
     with pytest.raises(CompilationFailed, match="simulated"):
         K.dls_batch(model, fid, targets, q0, backend="compiled", **kw)
@@ -533,12 +518,12 @@ def test_a_library_failing_verification_is_never_used(robots, monkeypatch, tmp_p
     with pytest.raises(CompilationFailed, match="simulated"):  # remembered, also for a new cache
         K.dls_batch(model, fid, targets, q0, backend="compiled", **{**kw, "cache": KernelCache()})
     assert len(checked) == len(build.C_FLAGS)  # and not built again
-    assert not list((tmp_path / "ik_kernel").glob("*.so"))
+    assert not list((fresh_cache / "ik_kernel").glob("*.so"))
 
 
 @needs_cc
 def test_the_real_verification_passes_and_catches_a_wrong_kernel(robots, monkeypatch):
-    robot = get(robots, "erd:ur5")
+    robot = robots["erd:ur5"]
     model, fid = robot.model, robot.frame_id()
     solver = solver_for(model, fid, robot.cache)
     library = solver.compiled()
@@ -575,10 +560,11 @@ def test_a_frame_behind_an_unsupported_joint_is_refused_clearly():
 # ---------------------------------------------------------------------- bad inputs
 @pytest.mark.parametrize("backend", BACKENDS)
 def test_bad_rows_are_named(robots, backend):
-    robot = get(robots, "puma560")
+    robot = robots["puma560"]
     model, fid = robot.model, robot.frame_id()
     rng = np.random.default_rng(7)
-    targets, q0 = fk(model, fid, random_q(model, 4, rng)), random_q(model, 4, rng)
+    targets = pinocchio_poses(model, fid, random_q(model, 4, rng))
+    q0 = random_q(model, 4, rng)
 
     def fails(t, q, match):
         with pytest.raises(InvalidInput, match=match):
@@ -602,7 +588,7 @@ def test_bad_rows_are_named(robots, backend):
 
 
 def test_bad_arguments_raise_invalid_input(robots, mobile):
-    robot = get(robots, "puma560")
+    robot = robots["puma560"]
     model, fid = robot.model, robot.frame_id()
     targets, q0 = np.repeat(np.eye(4)[None], 3, axis=0), np.zeros((3, 6))
     cases = [
@@ -641,7 +627,7 @@ def test_bad_arguments_raise_invalid_input(robots, mobile):
 
 
 def test_point_statements_emit_the_pose_and_jacobian_of_a_trace(robots):
-    robot = get(robots, "planar2r")
+    robot = robots["planar2r"]
     trace = trace_frame(robot.model, robot.frame_id(), jacobian=True)
     lines = c_point_statements(trace, "q", ("T", "J"), indent="  ")
     assert sum(line.startswith("  T[") for line in lines) == 16
@@ -657,11 +643,11 @@ def test_batches_over_the_limits_are_refused_before_iterating(robots, backend):
     from manip.errors import ResourceLimitExceeded
     from manip.safety import resource_limits
 
-    robot = get(robots, "puma560")
+    robot = robots["puma560"]
     model, fid = robot.model, robot.frame_id()
     rng = np.random.default_rng(3)
     q = random_q(model, 2, rng)
-    targets = fk(model, fid, q)
+    targets = pinocchio_poses(model, fid, q)
     with pytest.raises(ResourceLimitExceeded, match="IK iterations \\(a batch IK of 2 rows"):
         solve(robot, targets, q, max_iter=10**9, backend=backend)
     with resource_limits(memory="256"):

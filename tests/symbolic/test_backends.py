@@ -9,32 +9,26 @@ import subprocess
 import casadi as ca
 import numpy as np
 import pytest
+from compilers import needs_cc
+from models import pinocchio_jacobians, random_q
 
 import manip.symbolic as sym
 from manip.codegen import toolchain
 from manip.errors import ManipError
-from manip.model.robot import Robot
 from manip.symbolic import backends
 
-from .helpers import TOL, N, get, needs_cc, pin_pose_and_jacobians, random_q
-
-
-@pytest.fixture(scope="module")
-def robots() -> dict[str, Robot]:
-    return {}
+from .helpers import TOL, N
 
 
 @needs_cc
-def test_compiled_function_matches_and_is_cached_on_disk(robots, monkeypatch, tmp_path):
-    robot = get(robots, "panda")
-    monkeypatch.setenv("MANIP_CACHE_DIR", str(tmp_path))
-    monkeypatch.setattr(toolchain, "LIBRARIES", toolchain.LibraryRegistry())
+def test_compiled_function_matches_and_is_cached_on_disk(robots, monkeypatch, fresh_cache):
+    robot = robots["panda"]
     sm = sym.mirror(robot)
     f = sm.jacobian_function(None, "world")
     fc = sym.compiled(f, required=True)
     assert fc is not f and isinstance(fc, ca.Function)
-    libs = list((tmp_path / "symbolic").glob("*.so"))
-    assert len(libs) == 1 and not list((tmp_path / "symbolic").glob("build_*"))
+    libs = list((fresh_cache / "symbolic").glob("*.so"))
+    assert len(libs) == 1 and not list((fresh_cache / "symbolic").glob("build_*"))
     Q = random_q(robot.model, N, seed=17)
     f_n, fc_n = sym.numeric(f), sym.numeric(fc)
     for q in Q:
@@ -58,18 +52,16 @@ def test_compiled_function_matches_and_is_cached_on_disk(robots, monkeypatch, tm
 
 
 def check_against_pinocchio_with(f, robot, reference, Q) -> float:
+    T_ref, J_ref = pinocchio_jacobians(robot.model, robot.frame_id(), Q)
     worst = 0.0
-    for q in Q:
-        T_ref, J_ref = pin_pose_and_jacobians(robot.model, robot.frame_id(), q)
+    for k, q in enumerate(Q):
         T, J = f(q)
-        worst = max(worst, np.abs(T - T_ref).max(), np.abs(J - J_ref[reference]).max())
+        worst = max(worst, np.abs(T - T_ref[k]).max(), np.abs(J - J_ref[reference][k]).max())
     return worst
 
 
-def test_no_compiler_falls_back_silently_or_raises_when_asked(robots, monkeypatch, tmp_path):
-    robot = get(robots, "rpr")
-    monkeypatch.setenv("MANIP_CACHE_DIR", str(tmp_path))
-    monkeypatch.setattr(toolchain, "LIBRARIES", toolchain.LibraryRegistry())
+def test_no_compiler_falls_back_silently_or_raises_when_asked(robots, monkeypatch, fresh_cache):
+    robot = robots["rpr"]
     monkeypatch.setattr(toolchain, "find_compiler", lambda: None)
     sm = sym.SymbolicModel(robot.model, tool_frame="tool")
     f = sm.fk_function()
@@ -81,39 +73,35 @@ def test_no_compiler_falls_back_silently_or_raises_when_asked(robots, monkeypatc
     assert isinstance(info.value, ManipError)
     with pytest.raises(sym.CompilerNotFound):
         sm.jacobian_function(backend="compiled")
-    assert not (tmp_path / "symbolic").exists()
+    assert not (fresh_cache / "symbolic").exists()
 
 
 def test_missing_cc_program_is_no_compiler(robots, monkeypatch, tmp_path):
     monkeypatch.setenv("MANIP_CACHE_DIR", str(tmp_path))
     monkeypatch.setenv("CC", str(tmp_path / "no-such-cc"))
-    f = sym.SymbolicModel(get(robots, "planar2r").model).fk_function("tool")
+    f = sym.SymbolicModel(robots["planar2r"].model).fk_function("tool")
     assert sym.compiled(f) is f
     with pytest.raises(sym.CompilerNotFound):
         sym.compiled(f, required=True)
 
 
-def test_failing_compiler_falls_back_or_raises(robots, monkeypatch, tmp_path):
+def test_failing_compiler_falls_back_or_raises(robots, monkeypatch, fresh_cache):
     false = subprocess.run(["sh", "-c", "command -v false"], capture_output=True, text=True)
     if not false.stdout.strip():
         pytest.skip("no `false` program")
-    monkeypatch.setenv("MANIP_CACHE_DIR", str(tmp_path))
     monkeypatch.setenv("CC", false.stdout.strip())
-    monkeypatch.setattr(toolchain, "LIBRARIES", toolchain.LibraryRegistry())
-    f = sym.SymbolicModel(get(robots, "planar3r").model).fk_function("tool")
+    f = sym.SymbolicModel(robots["planar3r"].model).fk_function("tool")
     assert sym.compiled(f) is f
     with pytest.raises(sym.CompilationFailed, match="exit status"):
         sym.compiled(f, required=True)
-    assert not list((tmp_path / "symbolic").glob("*.so"))
-    assert not list((tmp_path / "symbolic").glob("build_*"))
+    assert not list((fresh_cache / "symbolic").glob("*.so"))
+    assert not list((fresh_cache / "symbolic").glob("build_*"))
 
 
 @needs_cc
-def test_a_flag_set_that_fails_is_skipped_not_retried(robots, monkeypatch, tmp_path):
-    monkeypatch.setenv("MANIP_CACHE_DIR", str(tmp_path))
-    monkeypatch.setattr(toolchain, "LIBRARIES", toolchain.LibraryRegistry())
+def test_a_flag_set_that_fails_is_skipped_not_retried(robots, monkeypatch, fresh_cache):
     monkeypatch.setattr(backends, "C_FLAGS", (("--no-such-flag-for-manip",), ("-O1",)))
-    f = sym.SymbolicModel(get(robots, "planar2r").model).fk_function("tool")
+    f = sym.SymbolicModel(robots["planar2r"].model).fk_function("tool")
     fc = sym.compiled(f, required=True)
     assert fc is not f
     np.testing.assert_allclose(

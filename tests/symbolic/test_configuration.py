@@ -7,22 +7,10 @@ import casadi as ca
 import numpy as np
 import pinocchio as pin
 import pytest
+from models import random_q
 
 import manip.symbolic as sym
 from manip.errors import InvalidInput
-from manip.model.robot import Robot
-
-from .helpers import arm_with_base_robot, mobile_robot, random_q
-
-
-@pytest.fixture(scope="module")
-def mobile() -> Robot:
-    return mobile_robot()
-
-
-@pytest.fixture(scope="module")
-def arm_with_base() -> Robot:
-    return arm_with_base_robot()
 
 
 def planar_exp_reference(q_base: np.ndarray, v: np.ndarray) -> np.ndarray:
@@ -76,7 +64,7 @@ def test_integrate_and_difference_match_pinocchio(arm_with_base):
         sm.integrate(np.zeros(sm.nq), np.zeros(sm.nq))
 
 
-def test_integrate_needs_every_joint_supported(mobile):
-    sm = sym.mirror(mobile)
+def test_integrate_needs_every_joint_supported(every_joint_unaligned_z):
+    sm = sym.mirror(every_joint_unaligned_z)
     with pytest.raises(InvalidInput, match="'ball'.*Spherical"):
         sm.integrate(sm.neutral(), np.zeros(sm.nv))

@@ -8,42 +8,17 @@ import casadi as ca
 import numpy as np
 import pinocchio as pin
 import pytest
+from models import ROBOTS, random_q
 
 import manip.symbolic as sym
 from manip.errors import FrameNotFound, InvalidInput
-from manip.model.robot import Robot
 
-from .helpers import (
-    ROBOTS,
-    TOL,
-    N,
-    arm_with_base_robot,
-    check_against_pinocchio,
-    get,
-    mid_frame,
-    mobile_robot,
-    random_q,
-)
-
-
-@pytest.fixture(scope="module")
-def robots() -> dict[str, Robot]:
-    return {}
-
-
-@pytest.fixture(scope="module")
-def mobile() -> Robot:
-    return mobile_robot()
-
-
-@pytest.fixture(scope="module")
-def arm_with_base() -> Robot:
-    return arm_with_base_robot()
+from .helpers import TOL, N, check_against_pinocchio, mid_frame
 
 
 @pytest.mark.parametrize("name", ROBOTS)
 def test_pose_and_jacobians_match_pinocchio(robots, name):
-    robot = get(robots, name)
+    robot = robots[name]
     sm = sym.mirror(robot)
     Q = random_q(robot.model, N, seed=1)
     for frame in (robot.tool_frame, mid_frame(robot)):
@@ -53,7 +28,7 @@ def test_pose_and_jacobians_match_pinocchio(robots, name):
 
 @pytest.mark.parametrize("name", ["puma560", "stanford", "erd:panda", "erd:ur5"])
 def test_every_frame_matches_pinocchio(robots, name):
-    robot = get(robots, name)
+    robot = robots[name]
     sm = sym.mirror(robot)
     Q = random_q(robot.model, 4, seed=2)
     for fid in range(len(robot.model.frames)):
@@ -75,16 +50,19 @@ def test_every_frame_matches_pinocchio(robots, name):
         "universe",
     ],
 )
-def test_hand_built_model_with_continuous_unaligned_and_planar_joints(mobile, frame):
-    sm = sym.mirror(mobile)
-    fid = mobile.frame_id(frame)
-    Q = random_q(mobile.model, N, seed=3)
-    ball = mobile.model.joints[mobile.model.getJointId("ball")]
+def test_hand_built_model_with_continuous_unaligned_and_planar_joints(
+    every_joint_unaligned_z, frame
+):
+    robot = every_joint_unaligned_z
+    sm = sym.mirror(robot)
+    fid = robot.frame_id(frame)
+    Q = random_q(robot.model, N, seed=3)
+    ball = robot.model.joints[robot.model.getJointId("ball")]
     Q[:, ball.idx_q : ball.idx_q + 4] = [0.0, 0.0, 0.0, 1.0]  # not used by these frames
     assert check_against_pinocchio(sm, fid, Q) <= TOL
     # (cos, sin) pairs are used as given, as Pinocchio does (off the unit circle Pinocchio's
     # LOCAL Jacobian, built from relative transforms, disagrees with its own WORLD one).
-    Q = random_q(mobile.model, 10, seed=4, unit=False)
+    Q = random_q(robot.model, 10, seed=4, unit=False)
     Q[:, ball.idx_q : ball.idx_q + 4] = [0.0, 0.0, 0.0, 1.0]
     assert check_against_pinocchio(sm, fid, Q, references=("aligned", "world")) <= TOL
 
@@ -99,7 +77,7 @@ def test_urdf_arm_with_unaligned_continuous_joints_on_a_planar_base(arm_with_bas
 
 
 def test_pose_helpers_agree_with_the_transform(robots):
-    robot = get(robots, "puma560")
+    robot = robots["puma560"]
     sm = sym.mirror(robot)
     R, p = sm.frame_pose()
     T = sm.frame_transform()
@@ -127,9 +105,9 @@ def test_pose_helpers_agree_with_the_transform(robots):
     )
 
 
-def test_geometric_jacobian_is_the_derivative_along_the_tangent(mobile, arm_with_base, robots):
+def test_geometric_jacobian_is_the_derivative_along_the_tangent(arm_with_base, robots):
     """J = d pose(q ⊕ v)/dv at v = 0 (linear: dp/dv, angular: vee(dR/dv_k Rᵀ)), not d/dq."""
-    for robot, frames in ((arm_with_base, ["tool"]), (get(robots, "erd:panda"), [None])):
+    for robot, frames in ((arm_with_base, ["tool"]), (robots["erd:panda"], [None])):
         sm = sym.mirror(robot)
         v = ca.SX.sym("v", sm.nv)
         q_plus = sm.integrate(sm.q, v)
@@ -153,7 +131,7 @@ def test_geometric_jacobian_is_the_derivative_along_the_tangent(mobile, arm_with
 
 
 def test_expressions_are_constant_folded(robots):
-    robot = get(robots, "puma560")
+    robot = robots["puma560"]
     sm = sym.mirror(robot)
     fk = sm.fk_function()
     jac = sm.jacobian_function()
@@ -165,7 +143,7 @@ def test_expressions_are_constant_folded(robots):
 
 
 def test_ik_step_converges_and_unrolls(robots):
-    robot = get(robots, "panda")
+    robot = robots["panda"]
     sm = sym.mirror(robot)
     step = sm.ik_step_function()
     assert step.name_in() == ["q", "T_target", "damping"]
@@ -190,7 +168,7 @@ def test_ik_step_converges_and_unrolls(robots):
 
 def test_symbolic_expressions_work_in_an_ipopt_nlp(robots):
     """Position IK on the Panda with a user constraint written as an expression of q."""
-    robot = get(robots, "panda")
+    robot = robots["panda"]
     sm = sym.mirror(robot)
     target = np.array([0.4, 0.2, 0.5])
     p = sm.position()
@@ -214,8 +192,8 @@ def test_symbolic_expressions_work_in_an_ipopt_nlp(robots):
     assert data.oMf[robot.frame_id(mid_frame(robot))].translation[2] >= 0.3 - 1e-8
 
 
-def test_unknown_frames_and_bad_arguments(robots, mobile):
-    robot = get(robots, "puma560")
+def test_unknown_frames_and_bad_arguments(robots, every_joint_unaligned_z):
+    robot = robots["puma560"]
     sm = sym.mirror(robot)
     with pytest.raises(FrameNotFound, match="tol") as info:
         sm.frame_jacobian("tol")
@@ -235,7 +213,7 @@ def test_unknown_frames_and_bad_arguments(robots, mobile):
     with pytest.raises(FrameNotFound):
         sym.SymbolicModel(robot.model).position()  # no tool frame for a bare model
     # An unsupported joint is reported when an expression needs it, naming joint and type.
-    msm = sym.mirror(mobile)
+    msm = sym.mirror(every_joint_unaligned_z)
     with pytest.raises(InvalidInput, match="joint 'ball' has type Spherical"):
         msm.frame_transform("behind_ball")
     with pytest.raises(InvalidInput, match="Spherical"):
@@ -244,7 +222,7 @@ def test_unknown_frames_and_bad_arguments(robots, mobile):
 
 
 def test_mirror_is_cached_per_robot_and_accepts_models(robots):
-    robot = get(robots, "scara")
+    robot = robots["scara"]
     sm = sym.mirror(robot)
     assert sym.mirror(robot) is sm
     assert sm.tool_frame == "tool" and sm.nq == robot.nq and sm.nv == robot.nv

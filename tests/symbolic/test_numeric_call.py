@@ -6,21 +6,14 @@ from __future__ import annotations
 import casadi as ca
 import numpy as np
 import pytest
+from models import random_q
 
 import manip.symbolic as sym
 from manip.errors import InvalidInput
-from manip.model.robot import Robot
-
-from .helpers import get, random_q
-
-
-@pytest.fixture(scope="module")
-def robots() -> dict[str, Robot]:
-    return {}
 
 
 def test_numeric_wrapper_matches_casadi_calls(robots):
-    robot = get(robots, "ur5")
+    robot = robots["ur5"]
     sm = sym.mirror(robot)
     q = random_q(robot.model, 1, seed=18)[0]
     f = sm.jacobian_function()

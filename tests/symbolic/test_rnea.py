@@ -8,28 +8,11 @@ import casadi as ca
 import numpy as np
 import pinocchio as pin
 import pytest
+from compilers import needs_cc
+from models import ROBOTS, random_q
 
 import manip.symbolic as sym
 from manip.errors import InvalidInput
-from manip.model.robot import Robot
-
-from .helpers import ROBOTS, arm_with_base_robot, get, mobile_robot, needs_cc, random_q
-
-
-@pytest.fixture(scope="module")
-def robots() -> dict[str, Robot]:
-    return {}
-
-
-@pytest.fixture(scope="module")
-def mobile() -> Robot:
-    return mobile_robot()
-
-
-@pytest.fixture(scope="module")
-def arm_with_base() -> Robot:
-    return arm_with_base_robot()
-
 
 RNEA_TOL = 1e-10
 
@@ -83,28 +66,29 @@ def rnea_error(model: pin.Model, Q: np.ndarray, seed: int) -> float:
 
 @pytest.mark.parametrize("name", ROBOTS)
 def test_rnea_matches_pinocchio(robots, name):
-    robot = get(robots, name)
+    robot = robots[name]
     worst = rnea_error(robot.model, random_q(robot.model, 20, seed=11), seed=12)
     assert worst < RNEA_TOL
 
 
-def test_rnea_with_every_supported_joint_family(mobile, arm_with_base):
+def test_rnea_with_every_supported_joint_family(every_joint_unaligned_z, arm_with_base):
     # The planar base carrying continuous and unaligned joints (URDF through appendModel), and
     # the hand-built model with every supported type (its spherical branch removed), on unit and
     # non-unit (cos, sin) pairs (used as given, as Pinocchio does).
-    full = without_joint(mobile.model, "ball")
+    robot = every_joint_unaligned_z
+    full = without_joint(robot.model, "ball")
     for model in (arm_with_base.model, full):
         for seed, unit_pairs in ((21, True), (22, False)):
             Q = random_q(model, 15, seed=seed, unit=unit_pairs)
             assert rnea_error(model, Q, seed=seed + 100) < RNEA_TOL
     with pytest.raises(InvalidInput, match="'ball'.*Spherical"):
-        sym.mirror(mobile).rnea(np.zeros(mobile.nq), np.zeros(mobile.nv), np.zeros(mobile.nv))
+        sym.mirror(robot).rnea(np.zeros(robot.nq), np.zeros(robot.nv), np.zeros(robot.nv))
 
 
 def test_mass_matrix_forward_dynamics_and_gravity_option(robots, arm_with_base):
     for model in (
-        get(robots, "erd:panda").model,
-        get(robots, "stanford").model,
+        robots["erd:panda"].model,
+        robots["stanford"].model,
         arm_with_base.model,
     ):
         sm = sym.SymbolicModel(model)
@@ -135,7 +119,7 @@ def test_mass_matrix_forward_dynamics_and_gravity_option(robots, arm_with_base):
 
 
 def test_rnea_takes_symbols_and_goes_into_an_nlp(robots):
-    robot = get(robots, "puma560")
+    robot = robots["puma560"]
     sm = sym.mirror(robot)
     model, data = robot.model, robot.model.createData()
     q, v, a = (ca.SX.sym(k, robot.nv) for k in "qva")
@@ -171,7 +155,7 @@ def test_rnea_takes_symbols_and_goes_into_an_nlp(robots):
 @needs_cc
 def test_compiled_rnea_matches(robots, monkeypatch, tmp_path):
     monkeypatch.setenv("MANIP_CACHE_DIR", str(tmp_path))
-    robot = get(robots, "erd:ur5")
+    robot = robots["erd:ur5"]
     sm = sym.mirror(robot)
     f = sm.rnea_function(backend="compiled")
     assert f is not sm.rnea_function() and f is sm.rnea_function(backend="auto")
@@ -186,7 +170,7 @@ def test_compiled_rnea_matches(robots, monkeypatch, tmp_path):
 
 
 def test_rnea_argument_errors(robots):
-    sm = sym.mirror(get(robots, "planar2r"))
+    sm = sym.mirror(robots["planar2r"])
     z = np.zeros(2)
     with pytest.raises(InvalidInput, match="rnea: q must have 2 values"):
         sm.rnea(np.zeros(3), z, z)
@@ -207,7 +191,7 @@ def test_rnea_argument_errors(robots):
 
 
 def test_rnea_includes_rotor_inertias(robots):
-    model = pin.Model(get(robots, "puma560").model)
+    model = pin.Model(robots["puma560"].model)
     model.armature = np.array([0.784, 2.325, 0.577, 0.191, 0.171, 0.194])  # PUMA Jm·G² [kg·m²]
     assert rnea_error(model, random_q(model, 10, seed=51), seed=52) < RNEA_TOL
     sm, data = sym.SymbolicModel(model), model.createData()

@@ -7,22 +7,10 @@ import casadi as ca
 import numpy as np
 import pinocchio as pin
 import pytest
+from models import random_q, unit
 
 import manip.symbolic as sym
 from manip.errors import InvalidInput
-from manip.model.robot import Robot
-
-from .helpers import arm_with_base_robot, get, random_q, unit
-
-
-@pytest.fixture(scope="module")
-def robots() -> dict[str, Robot]:
-    return {}
-
-
-@pytest.fixture(scope="module")
-def arm_with_base() -> Robot:
-    return arm_with_base_robot()
 
 
 def random_rotations(rng: np.random.Generator) -> list[tuple[np.ndarray, float]]:
@@ -97,7 +85,7 @@ def test_rotation_and_pose_errors():
 
 @pytest.mark.parametrize("method", ["log", "vee"])
 def test_pose_error_jacobian_is_the_derivative_along_the_tangent(arm_with_base, robots, method):
-    for robot in (arm_with_base, get(robots, "panda")):
+    for robot in (arm_with_base, robots["panda"]):
         sm = sym.mirror(robot)
         T_target = ca.SX.sym("T", 4, 4)
         e, E = sm.frame_error(None, T_target, method=method)
