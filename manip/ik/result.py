@@ -12,7 +12,7 @@ from numpy.typing import ArrayLike
 
 from manip.errors import InvalidInput
 from manip.model.robot import Robot
-from manip.spatial import FloatArray
+from manip.spatial import FloatArray, check_transform, pose_distance
 from manip.validate import real_array
 
 #: Default tolerances of a solved target: position [m], orientation [rad].
@@ -84,43 +84,25 @@ class IKResult:
 
 
 def check_target(T: ArrayLike, name: str = "T") -> FloatArray:
-    """A 4×4 rigid transform, validated.
+    """Validate a target pose: a finite 4×4 rigid transform (:func:`manip.spatial.check_transform`,
+    tolerance :data:`manip.spatial.ROTATION_TOL`); the one target check of the IK solvers.
 
     Raises:
-        InvalidInput: not 4×4, not finite, not a rotation and translation.
+        InvalidInput: naming what is wrong (shape, a NaN, the last row, the rotation block).
     """
     try:
-        T = real_array(T, name, finite=False)
-    except InvalidInput:
-        raise InvalidInput(f"{name}: expected a 4×4 transform of real numbers") from None
-    if T.shape != (4, 4):
-        raise InvalidInput(f"{name} must be a 4×4 transform, got shape {T.shape}")
-    if not np.isfinite(T).all():
-        raise InvalidInput(f"{name} must be finite")
-    if abs(T[3, 0]) + abs(T[3, 1]) + abs(T[3, 2]) + abs(T[3, 3] - 1.0) > 1e-9:
-        raise InvalidInput(f"{name}: the last row must be (0, 0, 0, 1)")
-    R = T[:3, :3]
-    err = float(np.abs(R.T @ R - _EYE3).max())
-    if err > 1e-6 or np.linalg.det(R) < 0:
-        raise InvalidInput(f"{name}: the rotation part is not a rotation (‖RᵀR − I‖ = {err:.2g})")
-    return T
-
-
-_EYE3 = np.eye(3)
+        return check_transform(real_array(T, name, finite=False), name=name)
+    except InvalidInput as exc:
+        raise InvalidInput(f"target pose: {exc}") from None
 
 
 def pose_errors(robot: Robot, q: FloatArray, T: FloatArray, frame_id: int) -> tuple[float, float]:
-    """``(position error [m], orientation error [rad])`` of q for target T, by Pinocchio FK."""
+    """``(position error [m], orientation error [rad])`` of q for target T: Pinocchio's FK
+    measured by :func:`manip.spatial.pose_distance`."""
     data = robot.data
     pin.forwardKinematics(robot.model, data, q)
     M = pin.updateFramePlacement(robot.model, data, frame_id)
-    dp = float(np.linalg.norm(M.translation - T[:3, 3]))
-    R_err = T[:3, :3].T @ M.rotation
-    cos = max(-1.0, min(1.0, 0.5 * (float(np.trace(R_err)) - 1.0)))
-    angle = math.acos(cos)
-    if angle < 1e-6:  # acos loses digits near 0: use the skew part
-        angle = float(np.linalg.norm(pin.log3(R_err)))
-    return dp, angle
+    return pose_distance(M.homogeneous, T)
 
 
 def wrap_into_limits(robot: Robot, q: FloatArray) -> FloatArray:

@@ -84,6 +84,7 @@ from manip.spatial.transforms import (
     apply_transform,
     compose,
     invert_transform,
+    pose_distance,
     rot_x,
     rot_y,
     rot_z,
@@ -97,6 +98,7 @@ from manip.spatial.transforms import (
 from manip.spatial.types import FloatArray
 
 __all__ = [
+    "pose_distance",
     "ANGLE_AXIS_ZERO_TOL",
     "ANGLE_SET_CONVENTIONS",
     "CAYLEY_TOL",

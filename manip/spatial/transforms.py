@@ -23,6 +23,7 @@ from manip.spatial.checks import (
 from manip.spatial.types import FloatArray
 
 __all__ = [
+    "pose_distance",
     "apply_transform",
     "axis_rotation",
     "compose",
@@ -251,3 +252,22 @@ def rotate_points(R: ArrayLike, points: ArrayLike) -> FloatArray:
     """
     R = check_rotation(R)
     return _points(points) @ R.T
+
+
+def pose_distance(T: FloatArray, T_target: FloatArray) -> tuple[float, float]:
+    """Position [m] and orientation [rad] distance between two poses (4×4 transforms).
+
+    The angle is that of ``R_targetᵀ R``, as ``atan2(‖vee(E − Eᵀ)‖ / 2, (tr E − 1) / 2)``: exact
+    to rounding at every angle (``acos`` of the trace loses half the digits near 0, ``asin`` of
+    the chord near π). The one pose error of manip: IK success, Cartesian paths and the closed
+    forms all measure with it. Inputs are not validated (a hot path; validate targets with
+    :func:`~manip.spatial.check_transform`).
+    """
+    dp = T[:3, 3] - T_target[:3, 3]
+    E = T_target[:3, :3].T @ T[:3, :3]
+    s = 0.5 * float(np.sqrt(
+        (E[2, 1] - E[1, 2]) ** 2 + (E[0, 2] - E[2, 0]) ** 2 + (E[1, 0] - E[0, 1]) ** 2
+    ))
+    c = 0.5 * (float(E[0, 0] + E[1, 1] + E[2, 2]) - 1.0)
+    return float(np.sqrt(dp @ dp)), float(np.arctan2(s, c))
+

@@ -9,24 +9,9 @@ import sys
 
 import numpy as np
 import pytest
+from command_line import assert_one_line_error, run, run_catching_exit
 
 import manip
-from manip.cli import main
-
-
-def run(capsys, *argv):
-    code = main(list(argv))
-    out, err = capsys.readouterr()
-    return code, out, err
-
-
-def assert_one_line_error(code, out, err, *needles):
-    assert code == 2, (code, out, err)
-    lines = err.strip().splitlines()
-    assert len(lines) == 1, err
-    assert "Traceback" not in err
-    for needle in needles:
-        assert needle in lines[0], lines[0]
 
 
 def test_robots_lists_the_catalog(capsys):
@@ -126,11 +111,7 @@ def test_fk_outside_limits_warns_on_one_line(capsys):
     ],
 )
 def test_bad_input_is_one_line_exit_2(capsys, argv, needles):
-    try:
-        code = main(argv)
-    except SystemExit as exc:  # argparse errors
-        code = exc.code
-    out, err = capsys.readouterr()
+    code, out, err = run_catching_exit(capsys, *argv)  # argparse errors exit
     assert_one_line_error(code, out, err, *needles)
 
 
@@ -314,11 +295,7 @@ def test_singularity_map_png_and_json(capsys, tmp_path):
 )
 def test_bad_singularity_input_is_one_line(capsys, tmp_path, monkeypatch, argv, needles):
     monkeypatch.chdir(tmp_path)
-    try:
-        code = main(argv)
-    except SystemExit as exc:
-        code = exc.code
-    out, err = capsys.readouterr()
+    code, out, err = run_catching_exit(capsys, *argv)  # argparse errors exit
     assert_one_line_error(code, out, err, *needles)
     assert not (tmp_path / "m.png").exists()
 
@@ -385,10 +362,6 @@ def test_workspace_of_a_planar_arm_is_an_area(capsys):
 )
 def test_bad_workspace_input_is_one_line(capsys, tmp_path, monkeypatch, argv, needles):
     monkeypatch.chdir(tmp_path)
-    try:
-        code = main(argv)
-    except SystemExit as exc:
-        code = exc.code
-    out, err = capsys.readouterr()
+    code, out, err = run_catching_exit(capsys, *argv)  # argparse errors exit
     assert_one_line_error(code, out, err, *needles)
     assert not (tmp_path / "rep").exists()

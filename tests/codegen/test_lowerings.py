@@ -9,6 +9,8 @@ import casadi as ca
 import numpy as np
 import pinocchio as pin
 import pytest
+from compilers import needs_cc
+from models import pinocchio_jacobians, unit
 
 import manip.kinematics.batch as bf
 import manip.symbolic as sym
@@ -21,13 +23,6 @@ from manip.codegen.trace import KinematicTracer, trace_frame
 from manip.model.joints import joint_kind
 
 TOL = 1e-12
-HAS_CC = toolchain.find_compiler() is not None
-needs_cc = pytest.mark.skipif(not HAS_CC, reason="no C compiler")
-
-
-def unit(v) -> np.ndarray:
-    v = np.asarray(v, dtype=float)
-    return v / np.linalg.norm(v)
 
 
 @pytest.fixture(scope="module")
@@ -68,20 +63,17 @@ def configurations(model: pin.Model, n: int, seed: int) -> np.ndarray:
     return Q
 
 
-def reference(model, fid, Q):
-    data = model.createData()
-    T, J = np.empty((len(Q), 4, 4)), np.empty((len(Q), 6, model.nv))
-    for k, q in enumerate(Q):
-        J[k] = pin.computeFrameJacobian(model, data, q, fid, pin.LOCAL_WORLD_ALIGNED)
-        T[k] = data.oMf[fid].homogeneous
-    return T, J
+def aligned_reference(model, fid, Q):
+    """Pinocchio's poses and LOCAL_WORLD_ALIGNED Jacobians over ``Q``."""
+    T, J = pinocchio_jacobians(model, fid, Q)
+    return T, J["aligned"]
 
 
 def test_numpy_and_casadi_lowerings_agree_with_pinocchio(chain):
     fid = chain.getFrameId("tool")
     trace = trace_frame(chain, fid, jacobian=True)
     Q = configurations(chain, 40, seed=1)
-    T_ref, J_ref = reference(chain, fid, Q)
+    T_ref, J_ref = aligned_reference(chain, fid, Q)
     T, J = np.empty((40, 4, 4)), np.empty((40, 6, chain.nv))
     NumpyProgram(trace).run(Q, [T, J], chunk=7)  # several chunks and a ragged tail
     np.testing.assert_allclose(T, T_ref, rtol=0, atol=TOL)
@@ -129,27 +121,23 @@ def test_the_mirror_takes_its_kinematics_from_the_trace(chain):
 
 
 @needs_cc
-def test_the_c_batch_kernel_is_built_by_the_toolchain_and_verified(chain, monkeypatch, tmp_path):
-    monkeypatch.setenv("MANIP_CACHE_DIR", str(tmp_path))
-    monkeypatch.setattr(toolchain, "LIBRARIES", toolchain.LibraryRegistry())
+def test_the_c_batch_kernel_is_built_by_the_toolchain_and_verified(chain, monkeypatch, fresh_cache):
     fid = chain.getFrameId("tool")
     trace = trace_frame(chain, fid, jacobian=True)
     assert f"void {ENTRY_MULTI}(" in batch_source(trace)
     built = compile_batch_kernel(trace, lambda k: bf.check_jacobian_kernel(k, chain, fid))
-    assert built.origin == "built" and built.path.parent == tmp_path / "batch_fk"
+    assert built.origin == "built" and built.path.parent == fresh_cache / "batch_fk"
     Q = configurations(chain, 1000, seed=3)  # several blocks and a ragged tail
     T, J = np.empty((1000, 4, 4)), np.empty((1000, 6, chain.nv))
     built.value(Q, [T, J])
-    T_ref, J_ref = reference(chain, fid, Q)
+    T_ref, J_ref = aligned_reference(chain, fid, Q)
     np.testing.assert_allclose(T, T_ref, rtol=0, atol=TOL)
     np.testing.assert_allclose(J, J_ref, rtol=0, atol=TOL)
 
 
 @needs_cc
-def test_point_statements_compile_into_a_callers_own_function(chain, monkeypatch, tmp_path):
+def test_point_statements_compile_into_a_callers_own_function(chain, monkeypatch, fresh_cache):
     """The IK kernel's way: the trace's straight-line C inside a function of one's own."""
-    monkeypatch.setenv("MANIP_CACHE_DIR", str(tmp_path))
-    monkeypatch.setattr(toolchain, "LIBRARIES", toolchain.LibraryRegistry())
     fid = chain.getFrameId("tool")
     trace = trace_frame(chain, fid, jacobian=True)
     lines = c_point_statements(trace, "q", ("T", "J"))
@@ -176,6 +164,6 @@ def test_point_statements_compile_into_a_callers_own_function(chain, monkeypatch
     q = np.ascontiguousarray(configurations(chain, 1, seed=4)[0])
     T, J = np.empty((4, 4)), np.empty((6, chain.nv))
     point(q.ctypes.data, T.ctypes.data, J.ctypes.data)
-    T_ref, J_ref = reference(chain, fid, q[None])
+    T_ref, J_ref = aligned_reference(chain, fid, q[None])
     np.testing.assert_allclose(T, T_ref[0], rtol=0, atol=TOL)
     np.testing.assert_allclose(J, J_ref[0], rtol=0, atol=TOL)

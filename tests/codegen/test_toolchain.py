@@ -11,13 +11,11 @@ import textwrap
 from pathlib import Path
 
 import pytest
+from compilers import needs_cc
 
 from manip.codegen import toolchain
 from manip.codegen.errors import CompilationFailed, CompiledBackendError, CompilerNotFound
 from manip.errors import ManipError
-
-HAS_CC = toolchain.find_compiler() is not None
-needs_cc = pytest.mark.skipif(not HAS_CC, reason="no C compiler")
 
 SOURCE = "int manip_answer(void) { return 42; }\nint manip_toolchain_abi(void) { return 3; }\n"
 
@@ -28,14 +26,6 @@ def answer(path: Path) -> ctypes.CDLL:
 
 def calls(lib: ctypes.CDLL) -> int:
     return int(lib.manip_answer())
-
-
-@pytest.fixture
-def fresh(monkeypatch, tmp_path) -> Path:
-    """A private cache folder and a process registry as a new process has it."""
-    monkeypatch.setenv("MANIP_CACHE_DIR", str(tmp_path / "cache"))
-    monkeypatch.setattr(toolchain, "LIBRARIES", toolchain.LibraryRegistry())
-    return tmp_path / "cache"
 
 
 def compile_answer(**kw):
@@ -92,7 +82,7 @@ def test_keys_cover_source_compiler_flags_and_extras():
 
 # ---------------------------------------------------------------------- no compiler
 @pytest.mark.parametrize("how", ["env", "lookup"])
-def test_no_compiler_raises_compiler_not_found_and_writes_nothing(fresh, monkeypatch, how):
+def test_no_compiler_raises_compiler_not_found_and_writes_nothing(fresh_cache, monkeypatch, how):
     if how == "env":
         monkeypatch.setenv("CC", "/nonexistent/bin/cc")
     else:
@@ -103,11 +93,11 @@ def test_no_compiler_raises_compiler_not_found_and_writes_nothing(fresh, monkeyp
     assert "use the numpy backend" in str(info.value)
     if how == "env":
         assert "/nonexistent/bin/cc" in str(info.value)
-    assert not fresh.exists()
+    assert not fresh_cache.exists()
     assert not toolchain.LIBRARIES.failed  # not remembered: a compiler may appear later
 
 
-def test_a_failing_compiler_raises_and_is_remembered(fresh, monkeypatch):
+def test_a_failing_compiler_raises_and_is_remembered(fresh_cache, monkeypatch):
     false = subprocess.run(["sh", "-c", "command -v false"], capture_output=True, text=True)
     if not false.stdout.strip():
         pytest.skip("no `false` program")
@@ -119,16 +109,16 @@ def test_a_failing_compiler_raises_and_is_remembered(fresh, monkeypatch):
     with pytest.raises(CompilationFailed):
         compile_answer(flag_sets=(("-O2",), ("-O1",)))
     assert runs == []
-    assert not list(fresh.rglob("*.so")) and not list(fresh.rglob("build_*"))
+    assert not list(fresh_cache.rglob("*.so")) and not list(fresh_cache.rglob("build_*"))
 
 
 # ---------------------------------------------------------------------- cache hit and miss
 @needs_cc
-def test_miss_builds_then_memory_then_disk_hits(fresh, monkeypatch):
+def test_miss_builds_then_memory_then_disk_hits(fresh_cache, monkeypatch):
     first = compile_answer()
     assert first.origin == "built" and calls(first.value) == 42
-    assert first.path.parent == fresh / "test" and first.path.name == f"answer_{first.key}.so"
-    assert list((fresh / "test").iterdir()) == [first.path]  # no build_* leftovers
+    assert first.path.parent == fresh_cache / "test" and first.path.name == f"answer_{first.key}.so"
+    assert list((fresh_cache / "test").iterdir()) == [first.path]  # no build_* leftovers
     again = compile_answer()
     assert again.origin == "memory" and again.value is first.value
     # A new process (simulated: a fresh registry) loads the file without running the compiler.
@@ -143,17 +133,17 @@ def test_miss_builds_then_memory_then_disk_hits(fresh, monkeypatch):
 
 
 @needs_cc
-def test_another_source_flag_set_or_extra_is_a_miss(fresh):
+def test_another_source_flag_set_or_extra_is_a_miss(fresh_cache):
     a = compile_answer()
     b = compile_answer(extra=("abi 2",))
     c = compile_answer(flag_sets=(("-O2",),))
     assert len({a.key, b.key, c.key}) == 3 and {b.origin, c.origin} == {"built"}
-    assert len(list((fresh / "test").glob("answer_*.so"))) == 3
+    assert len(list((fresh_cache / "test").glob("answer_*.so"))) == 3
 
 
 # ---------------------------------------------------------------------- atomic builds
 @needs_cc
-def test_the_compiler_never_writes_the_final_path(fresh, monkeypatch):
+def test_the_compiler_never_writes_the_final_path(fresh_cache, monkeypatch):
     real_run = subprocess.run
     seen = []
 
@@ -166,12 +156,12 @@ def test_the_compiler_never_writes_the_final_path(fresh, monkeypatch):
 
     monkeypatch.setattr(subprocess, "run", watching)
     built = compile_answer()
-    assert len(seen) == 1 and built.path == fresh / "test" / seen[0].name
+    assert len(seen) == 1 and built.path == fresh_cache / "test" / seen[0].name
     assert not seen[0].parent.exists()  # the build folder is gone
 
 
 @needs_cc
-def test_processes_building_the_same_library_at_once_both_succeed(fresh, tmp_path):
+def test_processes_building_the_same_library_at_once_both_succeed(fresh_cache, tmp_path):
     script = textwrap.dedent(
         f"""
         import ctypes
@@ -183,7 +173,7 @@ def test_processes_building_the_same_library_at_once_both_succeed(fresh, tmp_pat
         print(built.value.manip_answer(), built.path)
         """
     )
-    env = {**os.environ, "MANIP_CACHE_DIR": str(fresh)}
+    env = {**os.environ, "MANIP_CACHE_DIR": str(fresh_cache)}
     procs = [
         subprocess.Popen([sys.executable, "-c", script], env=env, stdout=subprocess.PIPE, text=True)
         for _ in range(4)
@@ -191,7 +181,7 @@ def test_processes_building_the_same_library_at_once_both_succeed(fresh, tmp_pat
     outs = [p.communicate(timeout=120)[0].split() for p in procs]
     assert all(p.returncode == 0 for p in procs)
     assert {o[0] for o in outs} == {"42"} and len({o[1] for o in outs}) == 1
-    assert [p.name for p in (fresh / "race").iterdir()] == [Path(outs[0][1]).name]
+    assert [p.name for p in (fresh_cache / "race").iterdir()] == [Path(outs[0][1]).name]
 
 
 @needs_cc
@@ -206,7 +196,7 @@ def test_an_unwritable_cache_folder_builds_in_a_temporary_one(monkeypatch, tmp_p
 
 # ---------------------------------------------------------------------- verify and fallbacks
 @needs_cc
-def test_a_library_failing_its_check_is_deleted_and_never_used(fresh, monkeypatch):
+def test_a_library_failing_its_check_is_deleted_and_never_used(fresh_cache, monkeypatch):
     checked = []
 
     def wrong(lib):
@@ -217,8 +207,8 @@ def test_a_library_failing_its_check_is_deleted_and_never_used(fresh, monkeypatc
     with pytest.raises(CompilationFailed, match="wanted 43") as info:
         compile_answer(verify=wrong, flag_sets=flag_sets)
     assert checked == [42, 42]  # every flag set was tried
-    assert str(fresh / "test") in str(info.value)  # the message names the rejected library
-    assert not list((fresh / "test").glob("*.so"))
+    assert str(fresh_cache / "test") in str(info.value)  # the message names the rejected library
+    assert not list((fresh_cache / "test").glob("*.so"))
     runs = []
     real_run = subprocess.run
     monkeypatch.setattr(subprocess, "run", lambda *a, **k: runs.append(a) or real_run(*a, **k))
@@ -232,17 +222,17 @@ def test_a_library_failing_its_check_is_deleted_and_never_used(fresh, monkeypatc
 
 
 @needs_cc
-def test_a_library_that_does_not_load_is_deleted(fresh):
+def test_a_library_that_does_not_load_is_deleted(fresh_cache):
     def wrong_abi(path):
         return toolchain.load_ctypes(path, abi_symbol="manip_toolchain_abi", abi=4)
 
     with pytest.raises(CompilationFailed, match="ABI mismatch"):
         compile_answer(load=wrong_abi)
-    assert not list((fresh / "test").glob("*.so"))
+    assert not list((fresh_cache / "test").glob("*.so"))
 
 
 @needs_cc
-def test_a_failing_flag_set_falls_back_and_is_not_retried(fresh, monkeypatch):
+def test_a_failing_flag_set_falls_back_and_is_not_retried(fresh_cache, monkeypatch):
     flag_sets = (("--no-such-flag-for-manip",), ("-O1",))
     built = compile_answer(flag_sets=flag_sets)
     assert built.flags == ("-O1",) and calls(built.value) == 42

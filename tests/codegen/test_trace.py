@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 import pytest
+from models import PIN_REFERENCES, pinocchio_jacobians, unit
 
 import manip.kinematics.batch as bf
 from manip.codegen import casadi_lower
@@ -24,16 +25,6 @@ from manip.model.context import KernelCache
 from manip.model.joints import FAMILIES, joint_kind
 
 TOL = 1e-12
-PIN_REFERENCES = {
-    "aligned": pin.LOCAL_WORLD_ALIGNED,
-    "world": pin.WORLD,
-    "local": pin.LOCAL,
-}
-
-
-def unit(v) -> np.ndarray:
-    v = np.asarray(v, dtype=float)
-    return v / np.linalg.norm(v)
 
 
 # ---------------------------------------------------------------------- snapping and folding
@@ -165,17 +156,6 @@ def configurations(model: pin.Model, n: int, seed: int) -> np.ndarray:
     return Q
 
 
-def pinocchio_reference(model, fid, Q):
-    data = model.createData()
-    T, J = [], {ref: [] for ref in PIN_REFERENCES}
-    for q in Q:
-        pin.forwardKinematics(model, data, q)
-        T.append(pin.updateFramePlacement(model, data, fid).homogeneous)
-        for ref, frame in PIN_REFERENCES.items():
-            J[ref].append(pin.computeFrameJacobian(model, data, q, fid, frame))
-    return np.array(T), {ref: np.array(v) for ref, v in J.items()}
-
-
 @pytest.mark.parametrize("name", [n for n, (_, f) in JOINTS.items() if f in TRACED_FAMILIES])
 def test_every_traced_joint_matches_pinocchio_in_numpy_and_casadi(name):
     import casadi as ca
@@ -184,7 +164,7 @@ def test_every_traced_joint_matches_pinocchio_in_numpy_and_casadi(name):
     model, fid = one_joint_model(make, seed=len(name))
     assert traced_kind(model, 1).family == family
     Q = configurations(model, 20, seed=3)
-    T_ref, J_ref = pinocchio_reference(model, fid, Q)
+    T_ref, J_ref = pinocchio_jacobians(model, fid, Q)
     # numpy: the pose + aligned Jacobian trace.
     trace = trace_frame(model, fid, jacobian=True)
     T, J = np.empty((20, 4, 4)), np.empty((20, 6, model.nv))
@@ -228,7 +208,7 @@ def test_other_joints_are_refused_clearly_and_batch_fk_falls_back(name):
     ev = bf.evaluator(model, fid, cache, jacobian=True)
     assert ev.trace is None and f"has type {name}" in ev.unsupported
     Q = np.array([pin.randomConfiguration(model, -np.ones(model.nq), np.ones(model.nq))] * 3)
-    T_ref, J_ref = pinocchio_reference(model, fid, Q)
+    T_ref, J_ref = pinocchio_jacobians(model, fid, Q)
     for backend in bf.BACKENDS:
         T, J = bf.jacobian_batch(model, fid, Q, cache=cache, backend=backend)
         np.testing.assert_allclose(T, T_ref, rtol=0, atol=TOL)

@@ -1,5 +1,6 @@
-"""Helpers shared by the manip.dynamics tests: loading robots once, seeded joint values, a sine
-trajectory."""
+"""Helpers shared by the manip.dynamics tests: gravity, seeded joint values, a sine trajectory.
+(Robots by name, the parametrised robot list and the continuous-joint arm are the suite's:
+``tests/models.py`` and ``tests/conftest.py``.)"""
 
 from __future__ import annotations
 
@@ -7,19 +8,10 @@ from types import SimpleNamespace
 
 import numpy as np
 
-import manip
-from manip.description.catalog import ARMS
 from manip.dynamics.conventions import value_limits
 from manip.model.robot import Robot
 
-ROBOTS = [*ARMS, "erd:panda", "erd:ur5"]
 G = 9.81
-
-
-def get(robots: dict[str, Robot], name: str) -> Robot:
-    if name not in robots:
-        robots[name] = manip.load(name)
-    return robots[name]
 
 
 def random_values(robot: Robot, n: int, seed: int) -> np.ndarray:

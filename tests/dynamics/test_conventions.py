@@ -12,7 +12,7 @@ import manip.symbolic as sym
 from manip.errors import InvalidInput, ResourceLimitExceeded
 from manip.model.robot import Robot
 
-from .helpers import get, puma_sine, random_values
+from .helpers import puma_sine, random_values
 
 
 def test_continuous_joints_take_joint_values_or_configurations(continuous_arm):
@@ -37,7 +37,7 @@ def test_planar_base_needs_configurations(robots):
     joint = base.addJoint(0, pin.JointModelPlanar(), pin.SE3.Identity(), "base")
     base.appendBodyToJoint(joint, pin.Inertia.Random(), pin.SE3.Identity())
     base.addBodyFrame("mobile_base", joint, pin.SE3.Identity(), 0)
-    arm = get(robots, "planar2r").model
+    arm = robots["planar2r"].model
     model = pin.appendModel(base, arm, base.getFrameId("mobile_base"), pin.SE3.Identity())
     robot = Robot("mobile2r", model, pin.GeometryModel(), pin.GeometryModel(), "tool")
     q = pin.randomConfiguration(model, -np.ones(model.nq), np.ones(model.nq))
@@ -52,7 +52,7 @@ def test_planar_base_needs_configurations(robots):
 
 
 def test_input_errors(robots):
-    robot = get(robots, "puma560")
+    robot = robots["puma560"]
     q = robot.configuration("qn")
     with pytest.raises(InvalidInput, match="q: expected 6 values per sample"):
         dyn.inverse_dynamics(robot, np.zeros(5), q, q)
@@ -88,5 +88,5 @@ def test_input_errors(robots):
 )
 def test_bad_arguments_are_invalid_input(robots, call, message):
     with pytest.raises(InvalidInput, match=message) as info:
-        call(get(robots, "puma560"))
+        call(robots["puma560"])
     assert not isinstance(info.value, ResourceLimitExceeded)

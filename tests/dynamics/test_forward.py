@@ -13,11 +13,11 @@ import manip.dynamics as dyn
 from manip.errors import InvalidInput
 from manip.safety import resource_limits
 
-from .helpers import get, puma_sine
+from .helpers import puma_sine
 
 
 def test_simulate_reproduces_a_trajectory_from_its_torques(robots):
-    robot = get(robots, "puma560")
+    robot = robots["puma560"]
     traj = puma_sine(robot)
     profile = dyn.torque_profile(robot, traj, dt=0.001)  # 2 s at 1 ms
     ref = traj.sample(profile.t)
@@ -54,7 +54,7 @@ def test_simulate_with_continuous_joints_and_constant_torque(continuous_arm):
 
 
 def test_simulate_input_errors(robots):
-    robot = get(robots, "planar2r")
+    robot = robots["planar2r"]
     z = np.zeros(2)
     with pytest.raises(InvalidInput, match="unknown integration method 'euler'"):
         dyn.simulate(robot, z, z, z, [0, 1], method="euler")
@@ -69,7 +69,7 @@ def test_simulate_input_errors(robots):
 
 
 def test_long_simulations_are_refused(robots):
-    robot = get(robots, "puma560")
+    robot = robots["puma560"]
     z = np.zeros(6)
     refused(lambda: dyn.simulate(robot, z, z, z, [0.0, 1.0], substeps=10**9), "ABA evaluations")
     with resource_limits(memory="64K"):

@@ -12,11 +12,9 @@ from refusals import refused
 import manip.dynamics as dyn
 from manip.errors import InvalidInput
 
-from .helpers import get
-
 
 def test_gravity_distribution_is_seeded_and_compares_with_limits(robots):
-    robot = get(robots, "ur5")
+    robot = robots["ur5"]
     dist = dyn.gravity_distribution(robot, 2000, seed=3)
     again = dyn.gravity_distribution(robot, 2000, seed=3)
     np.testing.assert_array_equal(dist.peak, again.peak)
@@ -33,5 +31,5 @@ def test_gravity_distribution_is_seeded_and_compares_with_limits(robots):
 
 
 def test_huge_gravity_distributions_are_refused_at_once(robots):
-    robot = get(robots, "puma560")
+    robot = robots["puma560"]
     refused(lambda: dyn.gravity_distribution(robot, 10**12), "gravity distribution")

@@ -14,11 +14,9 @@ import manip.dynamics as dyn
 from manip.errors import InvalidInput
 from manip.safety import resource_limits
 
-from .helpers import get
-
 
 def test_gravity_map_layout_and_values(robots):
-    robot = get(robots, "puma560")
+    robot = robots["puma560"]
     gmap = dyn.gravity_map(robot, 1, 2, resolution=(21, 11))
     assert gmap.torque.shape == (6, 11, 21) and gmap.x.size == 21 and gmap.y.size == 11
     assert gmap.joint_names == ("joint2", "joint3") and gmap.joints == (1, 2)
@@ -69,7 +67,7 @@ def test_gravity_map_png(tmp_path):
 
 
 def test_huge_gravity_maps_are_refused_at_once(robots):
-    robot = get(robots, "puma560")
+    robot = robots["puma560"]
     refused(lambda: dyn.gravity_map(robot, 1, 2, resolution=100_000),
             "10,000,000,000 configurations \\(a 100,000×100,000 gravity map\\)")
     with resource_limits(samples=1e11):
@@ -85,7 +83,7 @@ def test_huge_gravity_maps_are_refused_at_once(robots):
 def test_gravity_map_json_is_written_atomically_and_exclusively(robots, tmp_path):
     from manip.errors import OutputExists
 
-    robot = get(robots, "puma560")
+    robot = robots["puma560"]
     gmap = dyn.gravity_map(robot, 1, 2, resolution=(6, 4))
     path = tmp_path / "g.json"
     assert gmap.save_json(path) == path

@@ -6,15 +6,16 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 import pytest
+from models import ROBOTS
 
 import manip.dynamics as dyn
 
-from .helpers import ROBOTS, G, get, random_values
+from .helpers import G, random_values
 
 
 @pytest.mark.parametrize("name", ROBOTS)
 def test_aba_inverts_rnea(robots, name):
-    robot = get(robots, name)
+    robot = robots[name]
     rng = np.random.default_rng(1)
     Q = random_values(robot, 200, seed=2)
     V, A = rng.normal(0.0, 1.0, Q.shape), rng.normal(0.0, 5.0, Q.shape)
@@ -32,7 +33,7 @@ def test_aba_inverts_rnea(robots, name):
 
 
 def test_single_samples_broadcast_rows_and_gravity_options(robots):
-    robot = get(robots, "puma560")
+    robot = robots["puma560"]
     q, qd, qdd = robot.configuration("qn"), np.full(6, 0.3), np.full(6, -1.0)
     tau = dyn.inverse_dynamics(robot, q, qd, qdd)
     assert tau.shape == (6,)

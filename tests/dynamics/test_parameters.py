@@ -13,13 +13,13 @@ import manip.dynamics as dyn
 import manip.symbolic as sym
 from manip.errors import FrameNotFound, InvalidInput
 
-from .helpers import get, random_values
+from .helpers import random_values
 
 
 def test_payload_equals_its_newton_euler_wrench_at_the_tool(robots):
     # Independent of with_payload's bookkeeping: the payload body's Newton–Euler wrench,
     # f = I a + v ×* I v with a including −g (tool frame), mapped by the tool Jacobianᵀ.
-    robot = get(robots, "erd:ur5")
+    robot = robots["erd:ur5"]
     payload = dyn.Payload(
         3.0, [0.02, -0.01, 0.08], [[0.01, 1e-3, 0], [1e-3, 0.02, 0], [0, 0, 0.015]]
     )
@@ -44,7 +44,7 @@ def test_payload_equals_its_newton_euler_wrench_at_the_tool(robots):
 
 
 def test_with_payload_copies_the_model_and_the_mirror_carries_it(robots):
-    robot = get(robots, "panda")
+    robot = robots["panda"]
     before = [robot.model.inertias[j].mass for j in range(robot.model.njoints)]
     payload = dyn.Payload(2.0, [0, 0, 0.05])
     loaded = dyn.with_payload(robot, payload)
@@ -92,7 +92,7 @@ PUMA_AKB_GRAVITY = {"qn": (31.6399, 6.0351), "qs": (46.0069, 8.7722)}
 
 
 def test_generated_puma_gravity_torques_are_near_the_published_ones(robots):
-    robot = get(robots, "puma560")
+    robot = robots["puma560"]
     for pose, (tau2, tau3) in PUMA_AKB_GRAVITY.items():
         g = np.abs(dyn.gravity_torques(robot, robot.configuration(pose)))
         assert 0.5 < g[1] / tau2 < 2.0 and 0.5 < g[2] / tau3 < 2.0, (pose, g)
@@ -109,12 +109,12 @@ def test_generated_puma_gravity_torques_are_near_the_published_ones(robots):
 
 @pytest.mark.parametrize(("name", "pose"), [("ur5", "zero"), ("panda", "ready")])
 def test_generated_arms_hold_themselves_within_their_rated_torques(robots, name, pose):
-    robot = get(robots, name)
+    robot = robots[name]
     q = np.clip(robot.configuration(pose), robot.lower, robot.upper)
     ratio = np.abs(dyn.gravity_torques(robot, q)) / dyn.effort_limits(robot)
     assert ratio.max() < 1.0
     # … and within a factor 2 of the real arm's (example-robot-data's identified inertias).
-    real = get(robots, f"erd:{name}")
+    real = robots[f"erd:{name}"]
     g, g_real = dyn.gravity_torques(robot, q), dyn.gravity_torques(real, q)
     big = np.abs(g_real) > 5.0
     assert np.all(

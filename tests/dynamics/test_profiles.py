@@ -14,11 +14,11 @@ import manip.dynamics as dyn
 from manip.errors import InvalidInput
 from manip.safety import resource_limits
 
-from .helpers import Sine, get, puma_sine
+from .helpers import Sine, puma_sine
 
 
 def test_torque_profile_on_a_simple_trajectory(robots):
-    robot = get(robots, "ur5")  # limits 150 N·m (joints 1–3) and 28 N·m (4–6)
+    robot = robots["ur5"]  # limits 150 N·m (joints 1–3) and 28 N·m (4–6)
     traj = Sine(
         robot.configuration("ready"), [0.4, 0.3, 0.5, 0.6, 0.6, 0.6], [2, 2, 3, 3, 4, 4], 1.5
     )
@@ -50,7 +50,7 @@ def test_torque_profile_on_a_simple_trajectory(robots):
 
 
 def test_torque_profile_without_limits_and_bad_trajectories(robots):
-    robot = get(robots, "puma560")  # no effort limits in its table
+    robot = robots["puma560"]  # no effort limits in its table
     profile = dyn.torque_profile(robot, puma_sine(robot), dt=0.05)
     assert np.all(np.isinf(profile.effort_limit)) and profile.within_limits
     assert np.all(profile.ratio == 0.0) and profile.worst_joint == int(np.argmax(profile.peak))
@@ -66,7 +66,7 @@ def test_torque_profile_without_limits_and_bad_trajectories(robots):
 
 
 def test_dense_torque_profiles_are_refused(robots):
-    robot = get(robots, "puma560")
+    robot = robots["puma560"]
     refused(lambda: dyn.torque_profile(robot, puma_sine(robot), dt=1e-12), "torque profile")
     refused(lambda: dyn.torque_profile(robot, puma_sine(robot), dt=5e-324), "torque profile")
     with resource_limits(memory="1M"):

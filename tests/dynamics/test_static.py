@@ -9,7 +9,7 @@ import manip.dynamics as dyn
 from manip.description.catalog import PLANAR2R_L1, PLANAR2R_L2
 from manip.model.robot import Robot
 
-from .helpers import G, get, random_values
+from .helpers import G, random_values
 
 
 def planar2r_parameters(robot: Robot):
@@ -30,7 +30,7 @@ def planar2r_gravity(robot: Robot, theta: np.ndarray, g: float) -> np.ndarray:
 
 
 def test_planar2r_gravity_torque_is_the_closed_form(robots):
-    robot = get(robots, "planar2r")
+    robot = robots["planar2r"]
     theta = random_values(robot, 50, seed=5)
     down_y = [0.0, -G, 0.0]
     got = dyn.gravity_torques(robot, theta, gravity=down_y)
@@ -45,7 +45,7 @@ def test_planar2r_gravity_torque_is_the_closed_form(robots):
 
 
 def test_point_payload_on_planar2r_adds_m_g_times_the_lever(robots):
-    robot = get(robots, "planar2r")
+    robot = robots["planar2r"]
     theta = random_values(robot, 50, seed=6)
     mass, down_y = 2.5, [0.0, -G, 0.0]
     payload = dyn.Payload(mass)

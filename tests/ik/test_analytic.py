@@ -26,12 +26,11 @@ from manip.ik.analytic import (
     analytic_kind,
     analytic_reason,
     analytic_solutions,
-    pose_errors,
     solve_trig,
     supports_analytic,
 )
 from manip.kinematics import fk
-from manip.spatial import angle_axis_to_matrix, rpy_to_matrix, transform
+from manip.spatial import angle_axis_to_matrix, pose_distance, rpy_to_matrix, transform
 
 REPO = Path(__file__).resolve().parents[2]
 deg = math.pi / 180.0
@@ -67,7 +66,7 @@ def _contains(solutions, q, revolute, tol=1e-7) -> bool:
 
 def _errors(robot, solutions, T, frame=None) -> tuple[float, float]:
     """Largest position [m] and orientation [rad] error of the solutions' FK."""
-    errs = [pose_errors(fk(robot, s, frame, limits="ignore"), T) for s in solutions]
+    errs = [pose_distance(fk(robot, s, frame, limits="ignore"), T) for s in solutions]
     return max((e[0] for e in errs), default=0.0), max((e[1] for e in errs), default=0.0)
 
 

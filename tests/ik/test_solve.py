@@ -230,7 +230,7 @@ def test_bad_input():
     robot = manip.load("puma560")
     with pytest.raises(InvalidInput, match="4×4"):
         ik.solve(robot, np.eye(3))
-    with pytest.raises(InvalidInput, match="not a rotation"):
+    with pytest.raises(InvalidInput, match="rotation block of T is not orthonormal"):
         ik.solve(robot, np.diag([2.0, 1, 1, 1]))
     bad = np.eye(4)
     bad[0, 3] = np.nan

@@ -9,12 +9,13 @@ import warnings
 import numpy as np
 import pinocchio as pin
 import pytest
+from compilers import HAS_CC, needs_cc
+from models import ROBOTS, pinocchio_poses, random_q
 
 import manip.kinematics.batch as bf
 from manip.codegen import toolchain
 from manip.codegen.c_emit import batch_source
 from manip.codegen.trace import UnsupportedJoint, trace_frame
-from manip.description.catalog import ARMS
 from manip.errors import InvalidInput, ManipError
 from manip.kinematics import fk_batch as robot_fk_batch
 from manip.model.context import KernelCache
@@ -24,43 +25,10 @@ from manip.model.robot import Robot
 BACKENDS = ("numpy", "compiled", "auto")
 TOL = 1e-12
 N = 200
-HAS_CC = bf.find_compiler() is not None
-needs_cc = pytest.mark.skipif(not HAS_CC, reason="no C compiler")
-
-
-def random_q(model: pin.Model, n: int, seed: int) -> np.ndarray:
-    """Seeded random configurations: in the limits (±π where unbounded or huge, as in a model
-    built by hand), unit (cos, sin) pairs."""
-    rng = np.random.default_rng(seed)
-    Q = np.empty((n, model.nq))
-    lower, upper = model.lowerPositionLimit, model.upperPositionLimit
-    for joint in list(model.joints)[1:]:
-        i, kind = joint.idx_q, joint.shortname()
-        angle = rng.uniform(-np.pi, np.pi, n)
-        if kind.startswith("JointModelRUB"):
-            Q[:, i], Q[:, i + 1] = np.cos(angle), np.sin(angle)
-        elif kind == "JointModelPlanar":
-            Q[:, i : i + 2] = rng.uniform(-2.0, 2.0, (n, 2))
-            Q[:, i + 2], Q[:, i + 3] = np.cos(angle), np.sin(angle)
-        else:
-            for k in range(i, i + joint.nq):
-                lo = lower[k] if abs(lower[k]) < 100 else -np.pi
-                hi = upper[k] if abs(upper[k]) < 100 else np.pi
-                Q[:, k] = rng.uniform(lo, hi, n)
-    return Q
-
-
-def reference(model: pin.Model, frame_id: int, Q: np.ndarray) -> np.ndarray:
-    data = model.createData()
-    out = np.empty((Q.shape[0], 4, 4))
-    for i, q in enumerate(Q):
-        pin.forwardKinematics(model, data, q)
-        out[i] = pin.updateFramePlacement(model, data, frame_id).homogeneous
-    return out
 
 
 def check_all_backends(model: pin.Model, frame_id: int, Q: np.ndarray, cache: KernelCache) -> None:
-    ref = reference(model, frame_id, Q)
+    ref = pinocchio_poses(model, frame_id, Q)
     for backend in BACKENDS:
         if backend == "compiled" and not HAS_CC:
             continue
@@ -70,23 +38,9 @@ def check_all_backends(model: pin.Model, frame_id: int, Q: np.ndarray, cache: Ke
         assert err <= TOL, f"{model.frames[frame_id].name} {backend}: max error {err:.3g}"
 
 
-ROBOTS = [*ARMS, "erd:panda", "erd:ur5"]
-
-
-@pytest.fixture(scope="module")
-def robots() -> dict[str, Robot]:
-    return {}
-
-
-def get(robots: dict[str, Robot], name: str) -> Robot:
-    if name not in robots:
-        robots[name] = load(name)
-    return robots[name]
-
-
 @pytest.mark.parametrize("name", ROBOTS)
 def test_every_backend_matches_pinocchio_on_the_tool_and_a_mid_chain_frame(robots, name):
-    robot = get(robots, name)
+    robot = robots[name]
     model = robot.model
     Q = random_q(model, N, seed=sum(map(ord, name)))
     check_all_backends(model, robot.frame_id(), Q, robot.cache)
@@ -104,72 +58,22 @@ def test_every_backend_matches_pinocchio_on_the_tool_and_a_mid_chain_frame(robot
 
 
 def test_the_kinematics_entry_point_uses_the_robot_cache(robots):
-    robot = get(robots, "puma560")
+    robot = robots["puma560"]
     Q = random_q(robot.model, 50, seed=3)
     out = robot_fk_batch(robot, Q)
-    np.testing.assert_allclose(out, reference(robot.model, robot.frame_id(), Q), rtol=0, atol=TOL)
+    ref = pinocchio_poses(robot.model, robot.frame_id(), Q)
+    np.testing.assert_allclose(out, ref, rtol=0, atol=TOL)
     key = bf.EVALUATORS(id(robot.model), robot.frame_id(), False)
     assert isinstance(robot.cache.get(key), bf.Evaluator)
     single = robot_fk_batch(robot, Q[0], "link3")  # one (nq,) row, another frame
     assert single.shape == (1, 4, 4)
-    np.testing.assert_allclose(
-        single[0], reference(robot.model, robot.frame_id("link3"), Q[:1])[0], rtol=0, atol=TOL
-    )
+    ref = pinocchio_poses(robot.model, robot.frame_id("link3"), Q[:1])
+    np.testing.assert_allclose(single[0], ref[0], rtol=0, atol=TOL)
 
 
 # ---------------------------------------------------------------------- hand-built model
-def unit(v) -> np.ndarray:
-    v = np.asarray(v, dtype=float)
-    return v / np.linalg.norm(v)
-
-
-def placement(rng: np.random.Generator) -> pin.SE3:
-    R = pin.exp3(rng.normal(size=3))
-    return pin.SE3(R, rng.uniform(-0.5, 0.5, 3))
-
-
-@pytest.fixture(scope="module")
-def mobile() -> Robot:
-    """A planar base carrying RUBZ, revolute-unaligned, prismatic-unaligned and every other
-    supported joint type, with body frames, a tool frame, a world-fixed frame and a branch
-    behind a spherical joint (unsupported: the Pinocchio loop)."""
-    rng = np.random.default_rng(7)
-    model = pin.Model()
-    base = model.addJoint(0, pin.JointModelPlanar(), placement(rng), "base")
-    model.addBodyFrame("base_link", base, pin.SE3.Identity(), 0)
-    kinds = [
-        pin.JointModelRUBZ(),
-        pin.JointModelRevoluteUnaligned(unit([0.3, -0.4, 0.5])),
-        pin.JointModelPrismaticUnaligned(unit([1.0, 2.0, -2.0])),
-        pin.JointModelRX(),
-        pin.JointModelRY(),
-        pin.JointModelPX(),
-        pin.JointModelPY(),
-        pin.JointModelPZ(),
-        pin.JointModelRUBX(),
-        pin.JointModelRUBY(),
-        pin.JointModelTranslation(),
-        pin.JointModelRZ(),
-    ]
-    joint = base
-    for k, kind in enumerate(kinds):
-        joint = model.addJoint(joint, kind, placement(rng), f"joint{k}")
-        model.appendBodyToJoint(joint, pin.Inertia.Random(), pin.SE3.Identity())
-        model.addBodyFrame(f"link{k}", joint, placement(rng), 0)
-    model.addFrame(pin.Frame("tool", joint, placement(rng), pin.FrameType.OP_FRAME))
-    model.addFrame(pin.Frame("world_mark", 0, placement(rng), pin.FrameType.OP_FRAME))
-    ball = model.addJoint(base, pin.JointModelSpherical(), placement(rng), "ball")
-    model.addFrame(pin.Frame("behind_ball", ball, placement(rng), pin.FrameType.OP_FRAME))
-    return Robot(
-        "mobile",
-        model,
-        collision_model=pin.GeometryModel(),
-        visual_model=pin.GeometryModel(),
-        tool_frame="tool",
-    )
-
-
 def mobile_q(robot: Robot, n: int, seed: int) -> np.ndarray:
+    """``random_q`` with the ball's quaternions drawn from a generator of their own."""
     Q = random_q(robot.model, n, seed)
     ball = robot.model.joints[robot.model.getJointId("ball")]
     quat = np.random.default_rng(seed).normal(size=(n, 4))
@@ -180,40 +84,43 @@ def mobile_q(robot: Robot, n: int, seed: int) -> np.ndarray:
 @pytest.mark.parametrize(
     "frame", ["tool", "link0", "link1", "link2", "link6", "base_link", "world_mark", "universe"]
 )
-def test_hand_built_model_with_continuous_unaligned_and_planar_joints(mobile, frame):
-    Q = mobile_q(mobile, N, seed=5)
-    check_all_backends(mobile.model, mobile.frame_id(frame), Q, mobile.cache)
+def test_hand_built_model_with_continuous_unaligned_and_planar_joints(every_joint, frame):
+    Q = mobile_q(every_joint, N, seed=5)
+    check_all_backends(every_joint.model, every_joint.frame_id(frame), Q, every_joint.cache)
 
 
-def test_unsupported_joint_falls_back_to_the_pinocchio_loop(mobile):
-    fid = mobile.frame_id("behind_ball")
-    assert bf.evaluator(mobile.model, fid, mobile.cache).trace is None
-    assert "joint 'ball' has type Spherical" in bf.evaluator(mobile.model, fid, mobile.cache).unsupported
+def test_unsupported_joint_falls_back_to_the_pinocchio_loop(every_joint):
+    model, cache = every_joint.model, every_joint.cache
+    fid = every_joint.frame_id("behind_ball")
+    assert bf.evaluator(model, fid, cache).trace is None
+    assert "joint 'ball' has type Spherical" in bf.evaluator(model, fid, cache).unsupported
     with pytest.raises(UnsupportedJoint, match="Spherical"):
-        trace_frame(mobile.model, fid)
-    Q = mobile_q(mobile, 20, seed=6)
-    check_all_backends(mobile.model, fid, Q, mobile.cache)
+        trace_frame(model, fid)
+    Q = mobile_q(every_joint, 20, seed=6)
+    check_all_backends(model, fid, Q, cache)
 
 
-def test_cos_sin_pairs_are_used_as_given_like_pinocchio(mobile):
-    Q = np.random.default_rng(8).normal(scale=0.5, size=(30, mobile.nq))
+def test_cos_sin_pairs_are_used_as_given_like_pinocchio(every_joint):
+    Q = np.random.default_rng(8).normal(scale=0.5, size=(30, every_joint.nq))
     for frame in ("tool", "link2"):
-        fid = mobile.frame_id(frame)
-        ref = reference(mobile.model, fid, Q)
+        fid = every_joint.frame_id(frame)
+        ref = pinocchio_poses(every_joint.model, fid, Q)
         for backend in BACKENDS:
-            out = bf.fk_batch(mobile.model, fid, Q, cache=mobile.cache, backend=backend)
+            out = bf.fk_batch(
+                every_joint.model, fid, Q, cache=every_joint.cache, backend=backend
+            )
             np.testing.assert_allclose(out, ref, rtol=1e-12, atol=1e-12)
 
 
 # ---------------------------------------------------------------------- sizes and inputs
 @pytest.mark.parametrize("backend", BACKENDS)
 def test_one_and_zero_configurations(robots, backend):
-    robot = get(robots, "erd:panda")
+    robot = robots["erd:panda"]
     fid = robot.frame_id()
     Q = random_q(robot.model, 1, seed=1)
     one = bf.fk_batch(robot.model, fid, Q, cache=robot.cache, backend=backend)
     assert one.shape == (1, 4, 4)
-    np.testing.assert_allclose(one, reference(robot.model, fid, Q), rtol=0, atol=TOL)
+    np.testing.assert_allclose(one, pinocchio_poses(robot.model, fid, Q), rtol=0, atol=TOL)
     none = bf.fk_batch(robot.model, fid, Q[:0], cache=robot.cache, backend=backend)
     assert none.shape == (0, 4, 4)
 
@@ -221,24 +128,24 @@ def test_one_and_zero_configurations(robots, backend):
 @pytest.mark.parametrize("backend", BACKENDS)
 def test_chunks_blocks_and_odd_layouts(robots, backend, monkeypatch):
     """Several numpy chunks and C blocks with a ragged tail; Fortran-ordered and integer Q."""
-    robot = get(robots, "stanford")
+    robot = robots["stanford"]
     fid = robot.frame_id()
     monkeypatch.setattr(bf, "CHUNK", 64)
     Q = random_q(robot.model, 601, seed=9)
     check_all_backends(robot.model, fid, np.asfortranarray(Q), robot.cache)
     Qi = np.ones((3, robot.nq), dtype=int)
     out = bf.fk_batch(robot.model, fid, Qi, cache=robot.cache, backend=backend)
-    np.testing.assert_allclose(out, reference(robot.model, fid, Qi.astype(float)), atol=TOL)
+    np.testing.assert_allclose(out, pinocchio_poses(robot.model, fid, Qi.astype(float)), atol=TOL)
 
 
 def test_threads_share_a_cache_safely(robots, monkeypatch):
     from concurrent.futures import ThreadPoolExecutor
 
-    robot = get(robots, "ur5")
+    robot = robots["ur5"]
     fid = robot.frame_id()
     monkeypatch.setattr(bf, "CHUNK", 256)
     batches = [random_q(robot.model, 3000, seed=s) for s in range(4)]
-    refs = [reference(robot.model, fid, Q) for Q in batches]
+    refs = [pinocchio_poses(robot.model, fid, Q) for Q in batches]
     for backend in ("numpy", "auto"):
 
         def run(Q, backend=backend):
@@ -251,7 +158,7 @@ def test_threads_share_a_cache_safely(robots, monkeypatch):
 
 
 def test_invalid_inputs(robots):
-    robot = get(robots, "planar2r")
+    robot = robots["planar2r"]
     model, fid, Q = robot.model, robot.frame_id(), np.zeros((3, 2))
     with pytest.raises(InvalidInput, match="auto, compiled, numpy"):
         bf.fk_batch(model, fid, Q, cache=robot.cache, backend="cuda")
@@ -269,10 +176,10 @@ def test_invalid_inputs(robots):
 
 # ---------------------------------------------------------------------- compiler handling
 def test_no_compiler_auto_uses_numpy_and_compiled_raises(robots, monkeypatch):
-    robot = get(robots, "puma560")
+    robot = robots["puma560"]
     model, fid = robot.model, robot.frame_id()
     Q = random_q(model, bf.SMALL_N + 10, seed=2)
-    ref = reference(model, fid, Q)
+    ref = pinocchio_poses(model, fid, Q)
     for how in ("env", "lookup"):
         with monkeypatch.context() as mp:
             if how == "env":
@@ -294,34 +201,30 @@ def test_no_compiler_auto_uses_numpy_and_compiled_raises(robots, monkeypatch):
                 assert "/nonexistent/bin/cc" in str(info.value)
 
 
-def test_failing_compiler_auto_falls_back_and_compiled_raises(robots, monkeypatch, tmp_path):
+def test_failing_compiler_auto_falls_back_and_compiled_raises(robots, monkeypatch, fresh_cache):
     false = shutil.which("false")
     if false is None:
         pytest.skip("no `false` program")
-    robot = get(robots, "scara")
+    robot = robots["scara"]
     model, fid = robot.model, robot.frame_id()
     monkeypatch.setenv("CC", false)
-    monkeypatch.setenv("MANIP_CACHE_DIR", str(tmp_path))
-    monkeypatch.setattr(toolchain, "LIBRARIES", toolchain.LibraryRegistry())
     Q = random_q(model, 300, seed=4)
     cache = KernelCache()
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         out = bf.fk_batch(model, fid, Q, cache=cache, backend="auto")
-    np.testing.assert_allclose(out, reference(model, fid, Q), rtol=0, atol=TOL)
+    np.testing.assert_allclose(out, pinocchio_poses(model, fid, Q), rtol=0, atol=TOL)
     with pytest.raises(bf.CompilationFailed, match="could not build"):
         bf.fk_batch(model, fid, Q, cache=cache, backend="compiled")
     with pytest.raises(bf.CompilationFailed):  # remembered, also for a new cache
         bf.fk_batch(model, fid, Q, cache=KernelCache(), backend="compiled")
-    assert not list((tmp_path / "batch_fk").glob("*.so"))
+    assert not list((fresh_cache / "batch_fk").glob("*.so"))
 
 
 @needs_cc
-def test_a_library_that_disagrees_with_pinocchio_is_never_used(robots, monkeypatch, tmp_path):
-    robot = get(robots, "planar3r")
+def test_a_library_that_disagrees_with_pinocchio_is_never_used(robots, monkeypatch, fresh_cache):
+    robot = robots["planar3r"]
     model, fid = robot.model, robot.frame_id()
-    monkeypatch.setenv("MANIP_CACHE_DIR", str(tmp_path))
-    monkeypatch.setattr(toolchain, "LIBRARIES", toolchain.LibraryRegistry())
     checked = []
 
     def wrong(fn, model, frame_id):
@@ -335,23 +238,21 @@ def test_a_library_that_disagrees_with_pinocchio_is_never_used(robots, monkeypat
         bf.fk_batch(model, fid, Q, cache=cache, backend="compiled")
     assert len(checked) == len(bf.C_FLAGS)  # every flag set was tried
     out = bf.fk_batch(model, fid, Q, cache=cache, backend="auto")  # numpy, silently
-    np.testing.assert_allclose(out, reference(model, fid, Q), rtol=0, atol=TOL)
-    assert not list((tmp_path / "batch_fk").glob("*.so"))
+    np.testing.assert_allclose(out, pinocchio_poses(model, fid, Q), rtol=0, atol=TOL)
+    assert not list((fresh_cache / "batch_fk").glob("*.so"))
 
 
 @needs_cc
-def test_compiled_library_is_cached_on_disk_and_reused(robots, monkeypatch, tmp_path):
-    robot = get(robots, "rpr")
+def test_compiled_library_is_cached_on_disk_and_reused(robots, monkeypatch, fresh_cache):
+    robot = robots["rpr"]
     model, fid = robot.model, robot.frame_id()
-    monkeypatch.setenv("MANIP_CACHE_DIR", str(tmp_path))
-    monkeypatch.setattr(toolchain, "LIBRARIES", toolchain.LibraryRegistry())
     Q = random_q(model, 100, seed=10)
-    ref = reference(model, fid, Q)
+    ref = pinocchio_poses(model, fid, Q)
     out = bf.fk_batch(model, fid, Q, cache=KernelCache(), backend="compiled")
     np.testing.assert_allclose(out, ref, rtol=0, atol=TOL)
-    libs = list((tmp_path / "batch_fk").glob("fk_*.so"))
+    libs = list((fresh_cache / "batch_fk").glob("fk_*.so"))
     assert len(libs) == 1
-    assert not list((tmp_path / "batch_fk").glob("build_*"))  # no leftovers
+    assert not list((fresh_cache / "batch_fk").glob("build_*"))  # no leftovers
 
     # A new process (simulated: nothing loaded) finds it without running the compiler.
     monkeypatch.setattr(toolchain, "LIBRARIES", toolchain.LibraryRegistry())

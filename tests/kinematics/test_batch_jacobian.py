@@ -8,72 +8,31 @@ import warnings
 import numpy as np
 import pinocchio as pin
 import pytest
+from compilers import HAS_CC, needs_cc
+from models import (
+    JOINT_KINDS,
+    PIN_REFERENCES,
+    ROBOTS,
+    pinocchio_jacobians,
+    placement,
+    random_q,
+)
 
 import manip.kinematics.batch as bf
 from manip.codegen import toolchain
 from manip.codegen.c_emit import batch_source
 from manip.codegen.trace import UnsupportedJoint, trace_frame
-from manip.description.catalog import ARMS
 from manip.errors import InvalidInput
 from manip.model.context import KernelCache
 from manip.model.load import load
-from manip.model.robot import Robot
 
 BACKENDS = ("numpy", "compiled", "auto")
-REFERENCES = {
-    "aligned": pin.LOCAL_WORLD_ALIGNED,
-    "world": pin.WORLD,
-    "local": pin.LOCAL,
-}
 TOL = 1e-12
 N = 200
-HAS_CC = bf.find_compiler() is not None
-needs_cc = pytest.mark.skipif(not HAS_CC, reason="no C compiler")
-ROBOTS = [*ARMS, "erd:panda", "erd:ur5"]
-
-
-def random_q(model: pin.Model, n: int, seed: int) -> np.ndarray:
-    """Seeded random configurations: in the limits (±π where unbounded or huge), unit (cos, sin)
-    pairs, random unit quaternions for spherical joints."""
-    rng = np.random.default_rng(seed)
-    Q = np.empty((n, model.nq))
-    lower, upper = model.lowerPositionLimit, model.upperPositionLimit
-    for joint in list(model.joints)[1:]:
-        i, kind = joint.idx_q, joint.shortname()
-        angle = rng.uniform(-np.pi, np.pi, n)
-        if kind.startswith("JointModelRUB"):
-            Q[:, i], Q[:, i + 1] = np.cos(angle), np.sin(angle)
-        elif kind == "JointModelPlanar":
-            Q[:, i : i + 2] = rng.uniform(-2.0, 2.0, (n, 2))
-            Q[:, i + 2], Q[:, i + 3] = np.cos(angle), np.sin(angle)
-        elif kind == "JointModelSpherical":
-            quat = rng.normal(size=(n, 4))
-            Q[:, i : i + 4] = quat / np.linalg.norm(quat, axis=1, keepdims=True)
-        else:
-            for k in range(i, i + joint.nq):
-                lo = lower[k] if abs(lower[k]) < 100 else -np.pi
-                hi = upper[k] if abs(upper[k]) < 100 else np.pi
-                Q[:, k] = rng.uniform(lo, hi, n)
-    return Q
-
-
-def reference(
-    model: pin.Model, frame_id: int, Q: np.ndarray
-) -> tuple[np.ndarray, dict[str, np.ndarray]]:
-    """Poses and the Jacobians in every reference, by a loop over Pinocchio."""
-    data = model.createData()
-    T = np.empty((Q.shape[0], 4, 4))
-    J = {name: np.empty((Q.shape[0], 6, model.nv)) for name in REFERENCES}
-    for i, q in enumerate(Q):
-        for name, rf in REFERENCES.items():
-            J[name][i] = pin.computeFrameJacobian(model, data, q, frame_id, rf).reshape(6, -1)
-        pin.forwardKinematics(model, data, q)
-        T[i] = pin.updateFramePlacement(model, data, frame_id).homogeneous
-    return T, J
 
 
 def check_all(model: pin.Model, frame_id: int, Q: np.ndarray, cache: KernelCache) -> None:
-    T_ref, J_ref = reference(model, frame_id, Q)
+    T_ref, J_ref = pinocchio_jacobians(model, frame_id, Q)
     name = model.frames[frame_id].name
     for backend in BACKENDS:
         if backend == "compiled" and not HAS_CC:
@@ -86,7 +45,7 @@ def check_all(model: pin.Model, frame_id: int, Q: np.ndarray, cache: KernelCache
         assert err <= TOL, f"{name} {backend}: pose error {err:.3g}"
         err = np.max(np.abs(J - J_ref["aligned"]), initial=0.0)
         assert err <= TOL, f"{name} {backend}: Jacobian error {err:.3g}"
-        for ref in REFERENCES:
+        for ref in PIN_REFERENCES:
             T2, J2 = bf.frame_jacobian_batch(
                 model, frame_id, Q, cache=cache, reference=ref, backend=backend
             )
@@ -105,20 +64,9 @@ def support_columns(model: pin.Model, frame_id: int) -> np.ndarray:
 
 
 # ---------------------------------------------------------------------- robots
-@pytest.fixture(scope="module")
-def robots() -> dict[str, Robot]:
-    return {}
-
-
-def get(robots: dict[str, Robot], name: str) -> Robot:
-    if name not in robots:
-        robots[name] = load(name)
-    return robots[name]
-
-
 @pytest.mark.parametrize("name", ROBOTS)
 def test_every_backend_and_reference_matches_pinocchio_on_the_tool_and_mid_chain(robots, name):
-    robot = get(robots, name)
+    robot = robots[name]
     model = robot.model
     Q = random_q(model, N, seed=sum(map(ord, name)))
     check_all(model, robot.frame_id(), Q, robot.cache)
@@ -140,117 +88,67 @@ def test_every_backend_and_reference_matches_pinocchio_on_the_tool_and_mid_chain
 
 
 # ---------------------------------------------------------------------- hand-built model
-def unit(v) -> np.ndarray:
-    v = np.asarray(v, dtype=float)
-    return v / np.linalg.norm(v)
-
-
-def placement(rng: np.random.Generator) -> pin.SE3:
-    return pin.SE3(pin.exp3(rng.normal(size=3)), rng.uniform(-0.5, 0.5, 3))
-
-
-KINDS = {
-    "RUBZ": pin.JointModelRUBZ,
-    "RevoluteUnaligned": lambda: pin.JointModelRevoluteUnaligned(unit([0.3, -0.4, 0.5])),
-    "PrismaticUnaligned": lambda: pin.JointModelPrismaticUnaligned(unit([1.0, 2.0, -2.0])),
-    "RX": pin.JointModelRX,
-    "RY": pin.JointModelRY,
-    "PX": pin.JointModelPX,
-    "PY": pin.JointModelPY,
-    "PZ": pin.JointModelPZ,
-    "RUBX": pin.JointModelRUBX,
-    "RUBY": pin.JointModelRUBY,
-    "Translation": pin.JointModelTranslation,
-    "RZ": pin.JointModelRZ,
-}
-
-
-@pytest.fixture(scope="module")
-def mobile() -> Robot:
-    """A planar base carrying every supported joint type (one link frame after each), a tool
-    frame, a world-fixed frame, and a branch behind a spherical joint (unsupported: the
-    Pinocchio loop)."""
-    rng = np.random.default_rng(7)
-    model = pin.Model()
-    base = model.addJoint(0, pin.JointModelPlanar(), placement(rng), "base")
-    model.addBodyFrame("base_link", base, pin.SE3.Identity(), 0)
-    joint = base
-    for k, make in enumerate(KINDS.values()):
-        joint = model.addJoint(joint, make(), placement(rng), f"joint{k}")
-        model.appendBodyToJoint(joint, pin.Inertia.Random(), pin.SE3.Identity())
-        model.addBodyFrame(f"link{k}", joint, placement(rng), 0)
-    model.addFrame(pin.Frame("tool", joint, placement(rng), pin.FrameType.OP_FRAME))
-    model.addFrame(pin.Frame("world_mark", 0, placement(rng), pin.FrameType.OP_FRAME))
-    ball = model.addJoint(base, pin.JointModelSpherical(), placement(rng), "ball")
-    model.addFrame(pin.Frame("behind_ball", ball, placement(rng), pin.FrameType.OP_FRAME))
-    return Robot(
-        "mobile",
-        model,
-        collision_model=pin.GeometryModel(),
-        visual_model=pin.GeometryModel(),
-        tool_frame="tool",
-    )
-
-
 @pytest.mark.parametrize(
     "frame", ["tool", "base_link", "world_mark", "universe", "link0", "link2", "link10"]
 )
-def test_hand_built_model_with_every_joint_type(mobile, frame):
+def test_hand_built_model_with_every_joint_type(every_joint, frame):
     """The tool is behind every joint type (planar base, RUBZ, unaligned revolute and prismatic,
     …, translation); link0/2/10 end the chain at RUBZ, unaligned prismatic, translation. (Each
     type alone: the next test; every link frame costs a compilation of a deep chain.)"""
-    Q = random_q(mobile.model, N, seed=5)
-    fid = mobile.frame_id(frame)
-    check_all(mobile.model, fid, Q, mobile.cache)
-    _, J = bf.jacobian_batch(mobile.model, fid, Q, cache=mobile.cache)
-    assert np.all(J[:, :, ~support_columns(mobile.model, fid)] == 0.0)
+    Q = random_q(every_joint.model, N, seed=5)
+    fid = every_joint.frame_id(frame)
+    check_all(every_joint.model, fid, Q, every_joint.cache)
+    _, J = bf.jacobian_batch(every_joint.model, fid, Q, cache=every_joint.cache)
+    assert np.all(J[:, :, ~support_columns(every_joint.model, fid)] == 0.0)
 
 
-@pytest.mark.parametrize("kind", ["Planar", *KINDS])
+@pytest.mark.parametrize("kind", ["Planar", *JOINT_KINDS])
 def test_each_joint_type_alone_matches_pinocchio(kind):
     """One joint between random placements: its columns follow Pinocchio's convention (the
     planar joint's (vx, vy, ω_z) in the joint's moving frame)."""
     rng = np.random.default_rng(len(kind))
     model = pin.Model()
-    make = pin.JointModelPlanar if kind == "Planar" else KINDS[kind]
+    make = pin.JointModelPlanar if kind == "Planar" else JOINT_KINDS[kind]
     joint = model.addJoint(0, make(), placement(rng), "j")
     model.addFrame(pin.Frame("f", joint, placement(rng), pin.FrameType.OP_FRAME))
     Q = random_q(model, 50, seed=3)
     check_all(model, model.getFrameId("f"), Q, KernelCache())
 
 
-def test_cos_sin_pairs_are_used_as_given_like_pinocchio(mobile):
-    Q = np.random.default_rng(8).normal(scale=0.5, size=(30, mobile.nq))
+def test_cos_sin_pairs_are_used_as_given_like_pinocchio(every_joint):
+    model, cache = every_joint.model, every_joint.cache
+    Q = np.random.default_rng(8).normal(scale=0.5, size=(30, every_joint.nq))
     for frame in ("tool", "link0", "base_link"):
-        fid = mobile.frame_id(frame)
-        T_ref, J_ref = reference(mobile.model, fid, Q)
+        fid = every_joint.frame_id(frame)
+        T_ref, J_ref = pinocchio_jacobians(model, fid, Q)
         for backend in BACKENDS:
-            T, J = bf.jacobian_batch(mobile.model, fid, Q, cache=mobile.cache, backend=backend)
+            T, J = bf.jacobian_batch(model, fid, Q, cache=cache, backend=backend)
             np.testing.assert_allclose(T, T_ref, rtol=1e-12, atol=1e-12)
             np.testing.assert_allclose(J, J_ref["aligned"], rtol=1e-12, atol=1e-12)
 
 
-def test_unsupported_joint_falls_back_to_the_pinocchio_loop(mobile):
-    fid = mobile.frame_id("behind_ball")
-    assert bf.evaluator(mobile.model, fid, mobile.cache, jacobian=True).trace is None
+def test_unsupported_joint_falls_back_to_the_pinocchio_loop(every_joint):
+    model, cache = every_joint.model, every_joint.cache
+    fid = every_joint.frame_id("behind_ball")
+    assert bf.evaluator(model, fid, cache, jacobian=True).trace is None
     with pytest.raises(UnsupportedJoint, match="Spherical"):
-        trace_frame(mobile.model, fid, jacobian=True)
-    Q = random_q(mobile.model, 20, seed=6)
-    check_all(mobile.model, fid, Q, mobile.cache)
-    ball = mobile.model.joints[mobile.model.getJointId("ball")]
-    _, J = bf.jacobian_batch(mobile.model, fid, Q, cache=mobile.cache)
+        trace_frame(model, fid, jacobian=True)
+    Q = random_q(model, 20, seed=6)
+    check_all(model, fid, Q, cache)
+    ball = model.joints[model.getJointId("ball")]
+    _, J = bf.jacobian_batch(model, fid, Q, cache=cache)
     assert np.any(J[:, :, ball.idx_v : ball.idx_v + 3] != 0.0)
     # The tool is not behind the ball: traced, and the ball's columns are exactly zero.
-    _, J = bf.jacobian_batch(mobile.model, mobile.frame_id("tool"), Q, cache=mobile.cache)
+    _, J = bf.jacobian_batch(model, every_joint.frame_id("tool"), Q, cache=cache)
     assert np.all(J[:, :, ball.idx_v : ball.idx_v + 3] == 0.0)
-    assert not bf.compiled_available(mobile.model, fid, cache=mobile.cache, jacobian=True)
+    assert not bf.compiled_available(model, fid, cache=cache, jacobian=True)
 
 
 # ---------------------------------------------------------------------- finite differences
 @pytest.mark.parametrize("name", ["puma560", "erd:panda"])
 def test_jacobian_matches_central_differences_of_fk_batch(robots, name):
     """Linear part: d p_f / d q_k; angular part: the skew part of dR/dq_k · Rᵀ."""
-    robot = get(robots, name)
+    robot = robots[name]
     model, fid = robot.model, robot.frame_id()
     Q = random_q(model, 20, seed=11)
     T, J = bf.jacobian_batch(model, fid, Q, cache=robot.cache)
@@ -271,11 +169,11 @@ def test_jacobian_matches_central_differences_of_fk_batch(robots, name):
 # ---------------------------------------------------------------------- sizes and inputs
 @pytest.mark.parametrize("backend", BACKENDS)
 def test_one_and_zero_configurations(robots, backend):
-    robot = get(robots, "erd:panda")
+    robot = robots["erd:panda"]
     model, fid = robot.model, robot.frame_id()
     Q = random_q(model, 1, seed=1)
-    T_ref, J_ref = reference(model, fid, Q)
-    for ref in REFERENCES:
+    T_ref, J_ref = pinocchio_jacobians(model, fid, Q)
+    for ref in PIN_REFERENCES:
         T, J = bf.frame_jacobian_batch(
             model, fid, Q, cache=robot.cache, reference=ref, backend=backend
         )
@@ -291,21 +189,21 @@ def test_one_and_zero_configurations(robots, backend):
 @pytest.mark.parametrize("backend", BACKENDS)
 def test_chunks_blocks_and_odd_layouts(robots, backend, monkeypatch):
     """Several numpy chunks and C blocks with a ragged tail; Fortran-ordered and integer Q."""
-    robot = get(robots, "stanford")
+    robot = robots["stanford"]
     model, fid = robot.model, robot.frame_id()
     monkeypatch.setattr(bf, "CHUNK", 64)
     Q = np.asfortranarray(random_q(model, 601, seed=9))
-    T_ref, J_ref = reference(model, fid, Q)
+    T_ref, J_ref = pinocchio_jacobians(model, fid, Q)
     T, J = bf.jacobian_batch(model, fid, Q, cache=robot.cache, backend=backend)
     np.testing.assert_allclose(T, T_ref, rtol=0, atol=TOL)
     np.testing.assert_allclose(J, J_ref["aligned"], rtol=0, atol=TOL)
     Qi = np.ones((3, robot.nq), dtype=int)
     _, J = bf.jacobian_batch(model, fid, Qi, cache=robot.cache, backend=backend)
-    np.testing.assert_allclose(J, reference(model, fid, Qi.astype(float))[1]["aligned"], atol=TOL)
+    np.testing.assert_allclose(J, pinocchio_jacobians(model, fid, Qi.astype(float))[1]["aligned"], atol=TOL)
 
 
 def test_pose_and_jacobian_evaluators_are_cached_separately(robots):
-    robot = get(robots, "rpr")
+    robot = robots["rpr"]
     model, fid = robot.model, robot.frame_id()
     Q = random_q(model, 10, seed=2)
     cache = KernelCache()
@@ -321,7 +219,7 @@ def test_pose_and_jacobian_evaluators_are_cached_separately(robots):
 
 
 def test_invalid_inputs(robots):
-    robot = get(robots, "planar2r")
+    robot = robots["planar2r"]
     model, fid, Q = robot.model, robot.frame_id(), np.zeros((3, 2))
     with pytest.raises(InvalidInput, match="auto, compiled, numpy"):
         bf.jacobian_batch(model, fid, Q, cache=robot.cache, backend="cuda")
@@ -343,10 +241,10 @@ def test_invalid_inputs(robots):
 
 # ---------------------------------------------------------------------- compiler handling
 def test_no_compiler_auto_uses_numpy_or_the_loop_and_compiled_raises(robots, monkeypatch):
-    robot = get(robots, "puma560")
+    robot = robots["puma560"]
     model, fid = robot.model, robot.frame_id()
     Q = random_q(model, bf.SMALL_N_JACOBIAN + 10, seed=2)
-    T_ref, J_ref = reference(model, fid, Q)
+    T_ref, J_ref = pinocchio_jacobians(model, fid, Q)
     monkeypatch.setattr(toolchain, "find_compiler", lambda: None)
     cache = KernelCache()
     with warnings.catch_warnings():
@@ -363,7 +261,7 @@ def test_no_compiler_auto_uses_numpy_or_the_loop_and_compiled_raises(robots, mon
 
 @needs_cc
 def test_the_jacobian_kernel_is_verified_against_pinocchio(robots, monkeypatch, tmp_path):
-    robot = get(robots, "planar3r")
+    robot = robots["planar3r"]
     model, fid = robot.model, robot.frame_id()
     ev = bf.evaluator(model, fid, robot.cache, jacobian=True)
     kernel = ev.compiled()
@@ -385,11 +283,11 @@ def test_the_jacobian_kernel_is_verified_against_pinocchio(robots, monkeypatch, 
     with pytest.raises(bf.CompilationFailed, match="simulated"):
         bf.jacobian_batch(model, fid, Q, cache=cache, backend="compiled")
     _, J = bf.jacobian_batch(model, fid, Q, cache=cache, backend="auto")
-    np.testing.assert_allclose(J, reference(model, fid, Q)[1]["aligned"], rtol=0, atol=TOL)
+    np.testing.assert_allclose(J, pinocchio_jacobians(model, fid, Q)[1]["aligned"], rtol=0, atol=TOL)
     assert not list((tmp_path / "batch_fk").glob("*.so"))
     # The pose kernel of the same frame is unaffected.
     T = bf.fk_batch(model, fid, Q, cache=cache, backend="compiled")
-    np.testing.assert_allclose(T, reference(model, fid, Q)[0], rtol=0, atol=TOL)
+    np.testing.assert_allclose(T, pinocchio_jacobians(model, fid, Q)[0], rtol=0, atol=TOL)
 
 
 @needs_cc

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import re
+from dataclasses import replace
 
 import jsonschema
 import pytest
@@ -13,6 +14,8 @@ import manip
 from manip.cli import main
 from manip.errors import InvalidInput, OutputExists
 from manip.render.report import SCHEMA_PATH, ReportOptions, build_report, schema, write_report
+
+from .helpers import TINY_REPORT
 
 SMALL = ReportOptions(
     samples=60_000,
@@ -71,28 +74,14 @@ def test_every_number_shown_is_in_the_json(puma_report):
 
 def test_same_options_same_bytes(tmp_path):
     robot = manip.load("planar2r")
-    options = ReportOptions(
-        samples=20_000,
-        resolution=0.02,
-        orientation_bins=8,
-        map_resolution=30,
-        distribution_samples=2_000,
-        seed=7,
-    )
+    options = replace(TINY_REPORT, seed=7)
     a, b = tmp_path / "a", tmp_path / "b"
     write_report(robot, a, options)
     write_report(manip.load("planar2r"), b, options)
     assert (a / "report.json").read_bytes() == (b / "report.json").read_bytes()
     other = build_report(
         robot,
-        ReportOptions(
-            samples=20_000,
-            resolution=0.02,
-            orientation_bins=8,
-            map_resolution=30,
-            distribution_samples=2_000,
-            seed=8,
-        ),
+        replace(TINY_REPORT, seed=8),
     )
     assert other.json_text() != (a / "report.json").read_text()
     data = json.loads((a / "report.json").read_text())

@@ -27,12 +27,14 @@ import manip
 from manip.cli import main
 from manip.errors import InvalidInput
 from manip.kinematics import dh_frame_poses, fk
-from manip.render.report import ReportOptions, write_report
+from manip.render.report import write_report
 from manip.render.scene import Scene, read_scene_commands, trajectory_samples
 from manip.render.scene.collada import read_collada
 from manip.render.scene.geometry import geometry_parts
 from manip.singularity import ellipsoids, nearest_singularity
 from manip.workspace import compute_workspace
+
+from .helpers import TINY_REPORT
 
 
 @pytest.fixture(scope="module")
@@ -448,13 +450,7 @@ TWO_MATERIALS = """<?xml version="1.0"?>
 
 # ---------------------------------------------------------------------- report and CLI
 def test_report_writes_and_links_its_scene(tmp_path):
-    options = ReportOptions(
-        samples=20_000,
-        resolution=0.02,
-        orientation_bins=8,
-        map_resolution=30,
-        distribution_samples=2_000,
-    )
+    options = TINY_REPORT
     a, b = tmp_path / "a", tmp_path / "b"
     write_report(manip.load("planar2r"), a, options)  # the scene is written by default
     write_report(manip.load("planar2r"), b, options, scene=False)

@@ -9,6 +9,7 @@ from scipy.spatial.transform import Rotation
 
 from manip import spatial as sp
 from manip.errors import InvalidInput
+from manip.spatial import angle_axis_to_matrix, pose_distance, transform
 
 from .helpers import DEG, assert_printed, random_transform
 
@@ -118,3 +119,17 @@ def test_translation_split_and_skew() -> None:
     np.testing.assert_array_equal(sp.unskew(sp.skew(v)), v)
     with pytest.raises(InvalidInput, match="skew-symmetric"):
         sp.unskew(np.eye(3))
+
+
+@pytest.mark.parametrize("theta", [0.0, 1e-12, 3e-9, 1e-4, 0.7, 2.0, np.pi - 1e-7, np.pi])
+def test_pose_distance_is_exact_at_every_angle(theta):
+    rng = np.random.default_rng(int(theta * 1e6) % 2**32)
+    axis = rng.normal(size=3)
+    axis /= np.linalg.norm(axis)
+    R0 = angle_axis_to_matrix(rng.normal(size=3), 0.9)
+    T_target = transform(R0, [0.1, -0.2, 0.3])
+    T = transform(R0 @ angle_axis_to_matrix(axis, theta), [0.1 + 3e-4, -0.2, 0.3 - 4e-4])
+    dp, angle = pose_distance(T, T_target)
+    assert dp == pytest.approx(5e-4, rel=1e-12)
+    assert abs(angle - theta) <= 4e-16 + 4e-16 * theta
+    assert pose_distance(T_target, T_target) == (0.0, 0.0)

@@ -41,11 +41,6 @@ def P(x: float, y: float, z: float = 0.0) -> np.ndarray:
 
 
 @pytest.fixture(scope="module")
-def planar():
-    return manip.load("planar2r")
-
-
-@pytest.fixture(scope="module")
 def craig2r():
     """Craig's equal-link 2R arm (l1 = l2 = 0.5 m), joint speed limits 2 rad/s."""
     table = DHTable(
@@ -182,11 +177,11 @@ def test_puma_arc_via_and_rotation_paths(puma):
 
 
 # ---------------------------------------------------------------------- Craig §7.5, problem 1
-def test_unreachable_middle_of_a_line_through_the_annulus_hole(planar):
-    l1, l2 = planar.dh.links[1].a, 0.3
+def test_unreachable_middle_of_a_line_through_the_annulus_hole(planar2r):
+    l1, l2 = planar2r.dh.links[1].a, 0.3
     assert (l1, l2) == (0.4, 0.3)  # inner radius l1 − l2 = 0.1
     start, goal = P(0.05, -0.3), P(0.05, 0.3)  # both in the annulus; the line passes 0.05 m off
-    res = line_trajectory(planar, start, goal)
+    res = line_trajectory(planar2r, start, goal)
     assert res.position_only
     assert not res.success and not res.complete and res.trajectory is None
     (problem,) = [p for p in res.problems if p.kind == "unreachable"]
@@ -197,19 +192,19 @@ def test_unreachable_middle_of_a_line_through_the_annulus_hole(planar):
     assert "out of reach" in problem.message and "leaves the workspace" in problem.message
     # no garbage: the partial motion stops at the last reachable knot, on the line
     assert res.partial is not None
-    end = fk(planar, res.partial.end)[:3, 3]
+    end = fk(planar2r, res.partial.end)[:3, 3]
     assert res.path.distance(end) < 1e-9
     assert res.partial.end[0] == pytest.approx(res.q[problem.index - 1][0])
     data = json.loads(json.dumps(res.to_dict()))
     assert data["success"] is False and data["problems"][0]["kind"] == "unreachable"
     assert "unreachable" in res.summary()
     with pytest.raises(CartesianPathError, match="unreachable") as err:
-        line_trajectory(planar, start, goal, strict=True)
+        line_trajectory(planar2r, start, goal, strict=True)
     assert err.value.problem.kind == "unreachable"
 
 
-def test_unreachable_start_is_reported(planar):
-    res = line_trajectory(planar, P(0.8, 0.0), P(0.5, 0.0))
+def test_unreachable_start_is_reported(planar2r):
+    res = line_trajectory(planar2r, P(0.8, 0.0), P(0.5, 0.0))
     (problem,) = res.problems
     assert problem.kind == "unreachable" and "start pose" in problem.message
     assert res.trajectory is None and res.partial is None
@@ -295,7 +290,7 @@ def test_pose_reachable_only_outside_the_joint_limits(limited2r):
     assert "joint 1 (joint1) would need" in res.problems[-1].message
 
 
-def test_a_branch_jump_between_knots_is_caught(planar, monkeypatch):
+def test_a_branch_jump_between_knots_is_caught(planar2r, monkeypatch):
     """If the path IK returned the other elbow from some knot on, the knots are all valid IK
     solutions but the motion between them is not: the jump is found and the motion cut."""
     real = ik.solve_path
@@ -309,11 +304,11 @@ def test_a_branch_jump_between_knots_is_caught(planar, monkeypatch):
         return out
 
     monkeypatch.setattr(ik, "solve_path", flipping)
-    res = line_trajectory(planar, P(0.5, -0.2), P(0.5, 0.2), step=0.02)
+    res = line_trajectory(planar2r, P(0.5, -0.2), P(0.5, 0.2), step=0.02)
     jumps = [p for p in res.problems if p.kind == "branch-change"]
     assert jumps and jumps[0].value > 0.1 and "jump" in jumps[0].message
     assert res.trajectory is None and res.partial is not None
-    Tq = fk_batch(planar, res.partial.position(res.partial.times(n=500)))
+    Tq = fk_batch(planar2r, res.partial.position(res.partial.times(n=500)))
     assert res.path.distance(Tq[:, :3, 3]).max() < 1e-9
 
 

@@ -3,21 +3,14 @@ trajectory checked against them with the time-scale factor that fits it."""
 
 from __future__ import annotations
 
-import functools
 import json
 
 import numpy as np
 import pytest
 
-import manip
 from manip.errors import InvalidInput
 from manip.trajectory.base import PiecewisePolynomial
 from manip.trajectory.limits import LimitCheck, Limits
-
-
-@functools.cache
-def puma() -> manip.Robot:
-    return manip.load("puma560")
 
 
 def free_limits(dof: int, **given) -> Limits:
@@ -30,8 +23,8 @@ def free_limits(dof: int, **given) -> Limits:
 
 
 # ---------------------------------------------------------------------- limits
-def test_limits_from_robot_puma560():
-    robot = puma()
+def test_limits_from_robot_puma560(puma):
+    robot = puma
     limits = Limits.from_robot(robot)
     assert limits.dof == robot.nv == 6
     np.testing.assert_allclose(limits.lower, robot.model.lowerPositionLimit)

@@ -10,20 +10,14 @@ import time
 import numpy as np
 import pinocchio as pin
 import pytest
+from command_line import assert_one_line_error, run
 from refusals import refused
 
 import manip
 from manip import trajectory as tr
-from manip.cli import main
 from manip.errors import InvalidInput
 from manip.io import write_trajectory
 from manip.safety import resource_limits
-
-
-def run(capsys, *argv):
-    code = main([str(a) for a in argv])
-    out, err = capsys.readouterr()
-    return code, out, err
 
 
 def test_record_holds_samples_and_pinocchio_torques(puma):
@@ -230,10 +224,8 @@ def test_traj_line_csv(capsys, tmp_path):
 def test_traj_bad_input_is_one_line(capsys, tmp_path, argv, needle):
     out = str(tmp_path / "t")
     argv = [a.replace("{out}", out) for a in argv]
-    code, _, err = run(capsys, "traj", "puma560", *argv)
-    assert code == 2, err
-    lines = err.strip().splitlines()
-    assert len(lines) == 1 and needle in lines[0], err
+    code, stdout, err = run(capsys, "traj", "puma560", *argv)
+    assert_one_line_error(code, stdout, err, needle)
     assert not list(tmp_path.iterdir())
 
 
@@ -297,11 +289,11 @@ def test_long_or_dense_records_are_refused_before_sampling(puma):
 def test_cli_refuses_long_trajectories_in_one_line(capsys, tmp_path, argv, needle):
     out = tmp_path / "t.json"
     start = time.perf_counter()
-    code, _, err = run(capsys, "traj", "puma560", "--from", "zero", "--to", "ready", *argv,
-                       "-o", out)
+    code, stdout, err = run(
+        capsys, "traj", "puma560", "--from", "zero", "--to", "ready", *argv, "-o", out
+    )
     assert time.perf_counter() - start < 5.0
-    assert code == 2 and len(err.strip().splitlines()) == 1, err
-    assert needle in err and "Traceback" not in err
+    assert_one_line_error(code, stdout, err, needle)
     assert not out.exists()
 
 

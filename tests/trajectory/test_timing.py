@@ -356,19 +356,17 @@ def test_backends_agree_on_infeasibility(puma) -> None:
 
 
 # ---------------------------------------------------------------------- compiled passes
-def test_compiled_passes_come_from_the_toolchain(tmp_path, monkeypatch) -> None:
+def test_compiled_passes_come_from_the_toolchain(fresh_cache, monkeypatch) -> None:
     """Built by toolchain.compile_cached into $MANIP_CACHE_DIR/timing, verified, then found in
     the process and on disk."""
     if not _compiled_available():
         pytest.skip("no C compiler for the compiled TOPP passes")
     from manip.codegen import toolchain
 
-    monkeypatch.setenv("MANIP_CACHE_DIR", str(tmp_path))
-    monkeypatch.setattr(toolchain, "LIBRARIES", toolchain.LibraryRegistry())
-    assert timing_module.kernel_cache_dir() == tmp_path / "timing"
+    assert timing_module.kernel_cache_dir() == fresh_cache / "timing"
     built = compiled.build_passes()
     assert built.origin == "built"
-    assert built.path.parent == tmp_path / "timing" and built.path.name.startswith("topp_")
+    assert built.path.parent == fresh_cache / "timing" and built.path.name.startswith("topp_")
     assert built.flags == toolchain.PORTABLE_FLAGS[0]
     assert compiled.verify_passes(built.value) == ""
     assert compiled.build_passes().origin == "memory"

@@ -49,11 +49,6 @@ L1, L2 = catalog.PLANAR2R_L1, catalog.PLANAR2R_L2
 QUIET = {"progress": False}
 
 
-@pytest.fixture(scope="module")
-def two_link():
-    return manip.load("planar2r")
-
-
 def spherical_rrp(r1: float, r2: float) -> manip.Robot:
     """θ1 about Z0, θ2 about the horizontal Z2 through the same point, d3 along the boom Z3
     (modified D-H, all offsets zero): the tool sits at distance d3 from the base origin."""
@@ -69,12 +64,12 @@ def spherical_rrp(r1: float, r2: float) -> manip.Robot:
 
 
 # ---------------------------------------------------------------------- analytic answers
-def test_planar2r_annulus_area(two_link):
+def test_planar2r_annulus_area(planar2r):
     exact = math.pi * ((L1 + L2) ** 2 - (L1 - L2) ** 2)
     perimeter = 2 * math.pi * ((L1 + L2) + (L1 - L2))
     errors = []
     for samples, r in [(50_000, 0.02), (800_000, 0.005)]:
-        w = compute_workspace(two_link, samples=samples, resolution=r, **QUIET)
+        w = compute_workspace(planar2r, samples=samples, resolution=r, **QUIET)
         assert w.planar and w.volume is None and w.hull_volume is None
         error = abs(w.area - exact)
         assert error <= 0.25 * perimeter * r, (samples, r, w.area, exact)
@@ -215,11 +210,11 @@ def test_joint_space_is_cached_in_its_slot():
 
 
 # ---------------------------------------------------------------------- repeatability
-def test_same_seed_same_numbers_different_seed_different(two_link):
+def test_same_seed_same_numbers_different_seed_different(planar2r):
     opts = WorkspaceOptions(samples=60_000, resolution=0.02, seed=7, progress=False)
-    a = compute_workspace(two_link, opts)
-    b = compute_workspace(two_link, opts)
-    c = compute_workspace(two_link, opts, chunk=5_000)  # the stream ignores the chunking
+    a = compute_workspace(planar2r, opts)
+    b = compute_workspace(planar2r, opts)
+    c = compute_workspace(planar2r, opts, chunk=5_000)  # the stream ignores the chunking
     assert a.to_dict() == b.to_dict()
     chunked = c.to_dict()
     assert chunked["settings"].pop("chunk") == 5_000
@@ -228,22 +223,22 @@ def test_same_seed_same_numbers_different_seed_different(two_link):
     assert chunked == a_dict
     assert np.array_equal(a.counts, c.counts)
     assert np.array_equal(a.manipulability_mean, c.manipulability_mean, equal_nan=True)
-    d = compute_workspace(two_link, opts, seed=8)
+    d = compute_workspace(planar2r, opts, seed=8)
     assert d.to_dict()["seed"] == 8
     assert not np.array_equal(a.counts, d.counts)
     assert a.to_dict()["summary"] != d.to_dict()["summary"]  # (the areas may agree: full cover)
     json.dumps(a.to_dict(arrays=True), allow_nan=False)
 
 
-def test_sobol_sampler(two_link):
+def test_sobol_sampler(planar2r):
     exact = math.pi * ((L1 + L2) ** 2 - (L1 - L2) ** 2)
-    s = compute_workspace(two_link, samples=65_536, resolution=0.01, sampler="sobol", **QUIET)
-    u = compute_workspace(two_link, samples=65_536, resolution=0.01, **QUIET)
+    s = compute_workspace(planar2r, samples=65_536, resolution=0.01, sampler="sobol", **QUIET)
+    u = compute_workspace(planar2r, samples=65_536, resolution=0.01, **QUIET)
     assert s.settings["sampler"] == "sobol"
     assert not np.array_equal(s.counts, u.counts)
     # Low discrepancy leaves fewer holes: at the same count Sobol is at least as close.
     assert abs(s.area - exact) <= abs(u.area - exact)
-    again = compute_workspace(two_link, samples=65_536, resolution=0.01, sampler="sobol", **QUIET)
+    again = compute_workspace(planar2r, samples=65_536, resolution=0.01, sampler="sobol", **QUIET)
     assert again.to_dict() == s.to_dict()
 
 
@@ -311,10 +306,10 @@ def test_manipulability_matches_the_svd():
 
 
 # ---------------------------------------------------------------------- filters
-def test_min_manipulability_drops_near_singular_samples(two_link):
+def test_min_manipulability_drops_near_singular_samples(planar2r):
     # w = l1 l2 |sin θ2|; keeping w ≥ l1 l2 / 2 keeps |θ2| ∈ [30°, 150°]: two thirds.
     w = compute_workspace(
-        two_link, samples=120_000, resolution=0.02, min_manipulability=L1 * L2 / 2, **QUIET
+        planar2r, samples=120_000, resolution=0.02, min_manipulability=L1 * L2 / 2, **QUIET
     )
     assert w.samples_kept / w.samples == pytest.approx(2 / 3, abs=0.01)
     assert w.rejected["min_manipulability"] == w.samples - w.samples_kept
@@ -454,7 +449,7 @@ def test_memory_stays_bounded(puma):
     assert peak < 0.25 * stored, f"peak {peak / 2**20:.1f} MiB"
 
 
-def test_cross_sections(puma, two_link):
+def test_cross_sections(puma, planar2r):
     w = compute_workspace(
         puma, samples=100_000, resolution=0.05, orientation_bins=10, convergence=False, **QUIET
     )
@@ -476,7 +471,7 @@ def test_cross_sections(puma, two_link):
         w.cross_section("w", 0.0)
     with pytest.raises(InvalidInput, match="unknown quantity"):
         w.cross_section("z", 0.0, "colour")
-    p = compute_workspace(two_link, samples=10_000, resolution=0.05, **QUIET)
+    p = compute_workspace(planar2r, samples=10_000, resolution=0.05, **QUIET)
     image, extent = p.cross_section()
     assert image.shape == p.grid.shape[::-1]
     with pytest.raises(InvalidInput, match="planar"):
@@ -507,18 +502,18 @@ def test_cross_sections(puma, two_link):
         ({"colour": "red"}, "unknown workspace option\\(s\\) colour"),
     ],
 )
-def test_bad_input(two_link, overrides, message):
+def test_bad_input(planar2r, overrides, message):
     with pytest.raises(InvalidInput, match=message):
-        compute_workspace(two_link, **overrides)
+        compute_workspace(planar2r, **overrides)
 
 
-def test_bad_input_elsewhere(two_link):
+def test_bad_input_elsewhere(planar2r):
     with pytest.raises(InvalidInput, match="unknown sampler"):
-        next(sample_configurations(two_link, 10, sampler="grid"))
+        next(sample_configurations(planar2r, 10, sampler="grid"))
     with pytest.raises(InvalidInput, match="samples must be at least 1"):
-        next(sample_configurations(two_link, -1))
+        next(sample_configurations(planar2r, -1))
     with pytest.raises(manip.FrameNotFound):
-        compute_workspace(two_link, samples=10, frame="nowhere")
+        compute_workspace(planar2r, samples=10, frame="nowhere")
     with pytest.raises(ResourceLimitExceeded, match="GiB of memory, over the limit of 4 GiB"):
         compute_workspace(manip.load("erd:panda"), samples=10, resolution=0.001)
     with pytest.raises(InvalidInput, match="needs manipulability=True"):
@@ -533,7 +528,7 @@ def test_only_a_robot_is_analysed(robot):
     assert type(robot).__name__ in str(info.value)
 
 
-def test_figures(puma, two_link, tmp_path):
+def test_figures(puma, planar2r, tmp_path):
     import matplotlib.pyplot as plt
 
     from manip.render import figures as plots
@@ -541,7 +536,7 @@ def test_figures(puma, two_link, tmp_path):
     w = compute_workspace(
         puma, samples=50_000, resolution=0.1, orientation_bins=10, keep_points=5_000, **QUIET
     )
-    p = compute_workspace(two_link, samples=20_000, resolution=0.05, keep_points=5_000, **QUIET)
+    p = compute_workspace(planar2r, samples=20_000, resolution=0.05, keep_points=5_000, **QUIET)
     figures = [
         plots.workspace_section_figure(w, "z", 0.0, "reachability"),
         plots.workspace_sections_figure(w, "manipulability_mean"),
@@ -572,30 +567,30 @@ def refused(call, match, limit="limit of"):
     return info.value
 
 
-def test_absurd_sample_counts_are_refused_at_once(two_link, puma):
+def test_absurd_sample_counts_are_refused_at_once(planar2r, puma):
     exc = refused(lambda: compute_workspace(puma, samples=10**12, **QUIET),
                   "1,000,000,000,000 workspace samples asked for")
     assert exc.option == "samples" and exc.limit == 10**9
     refused(lambda: compute_workspace(puma, samples=1e12, **QUIET), "workspace samples")
     # the sampler refuses when called, not at the first next()
-    refused(lambda: sample_configurations(two_link, 10**12), "sampled configurations")
+    refused(lambda: sample_configurations(planar2r, 10**12), "sampled configurations")
     refused(lambda: sample_configurations(puma, 10**9, chunk=10**9), "chunk of 1,000,000,000")
     sizes = chunk_sizes(10**12, 1)  # lazy: a billion one-row chunks cost no list
     assert next(sizes) == 1 and next(sizes) == 1
 
 
 @pytest.mark.parametrize("resolution", [1e-9, 1e-300, 5e-324])
-def test_fine_resolutions_are_refused_by_their_memory(puma, two_link, resolution):
+def test_fine_resolutions_are_refused_by_their_memory(puma, planar2r, resolution):
     refused(lambda: compute_workspace(puma, samples=10, resolution=resolution, **QUIET),
             "workspace grid of ≈ .* cells .* of memory")
-    refused(lambda: compute_workspace(two_link, samples=10, resolution=resolution, **QUIET),
+    refused(lambda: compute_workspace(planar2r, samples=10, resolution=resolution, **QUIET),
             "of memory")
 
 
 @pytest.mark.parametrize("resolution", [1e7, 1e300, float("inf"), 1j, True, None, [0.1]])
-def test_coarse_or_odd_resolutions_are_invalid_input(two_link, resolution):
+def test_coarse_or_odd_resolutions_are_invalid_input(planar2r, resolution):
     with pytest.raises(InvalidInput, match="resolution must be") as info:
-        compute_workspace(two_link, samples=10, resolution=resolution, **QUIET)
+        compute_workspace(planar2r, samples=10, resolution=resolution, **QUIET)
     assert not isinstance(info.value, ResourceLimitExceeded)
 
 
@@ -626,14 +621,14 @@ def test_memory_estimate_bounds_the_traced_peak(puma):
     assert peak <= need <= 4 * peak, (peak, need)
 
 
-def test_the_limits_in_force_apply(two_link):
+def test_the_limits_in_force_apply(planar2r):
     with resource_limits(memory="64K"):
-        refused(lambda: compute_workspace(two_link, samples=1000, **QUIET), "of memory")
+        refused(lambda: compute_workspace(planar2r, samples=1000, **QUIET), "of memory")
     with resource_limits(samples=500):
-        refused(lambda: compute_workspace(two_link, samples=1000, **QUIET), "over the limit of 500")
+        refused(lambda: compute_workspace(planar2r, samples=1000, **QUIET), "over the limit of 500")
     with resource_limits(samples=2e9):
         WorkspaceOptions(samples=1_500_000_000)  # options alone allocate nothing
-    w = compute_workspace(two_link, samples=1000, resolution=0.05, **QUIET)  # defaults work
+    w = compute_workspace(planar2r, samples=1000, resolution=0.05, **QUIET)  # defaults work
     assert w.samples == 1000
     with resource_limits(memory="4K"):
         refused(lambda: w.to_dict(arrays=True), "the JSON of .* occupied cells")
@@ -652,6 +647,6 @@ def test_the_limits_in_force_apply(two_link):
         ({"progress": "yes"}, "progress"),
     ],
 )
-def test_odd_options_are_invalid_input(two_link, overrides, message):
+def test_odd_options_are_invalid_input(planar2r, overrides, message):
     with pytest.raises(InvalidInput, match=message):
-        compute_workspace(two_link, **overrides)
+        compute_workspace(planar2r, **overrides)

@@ -53,8 +53,6 @@ from manip.ik.analytic.solve import (
     ORIENTATION_TOL,
     POSITION_TOL,
     analytic_solutions,
-    check_target,
-    pose_errors,
 )
 from manip.ik.analytic.structure import (
     ANALYTIC_KINDS,
@@ -75,8 +73,6 @@ __all__ = [
     "analytic_kind",
     "analytic_reason",
     "analytic_solutions",
-    "check_target",
-    "pose_errors",
     "solve_trig",
     "supports_analytic",
     "wrap_toward_zero",

@@ -4,8 +4,6 @@ and deduplicated."""
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 from numpy.typing import ArrayLike
 
@@ -15,16 +13,14 @@ from manip.ik.analytic.elementary import inverse_transform
 from manip.ik.analytic.pieper import pieper_solutions
 from manip.ik.analytic.planar import planar_solutions
 from manip.ik.analytic.structure import analytic_reason, frame_offset, robot_structure
+from manip.ik.result import check_target
 from manip.kinematics import fk
 from manip.model.robot import Robot
-from manip.spatial import FloatArray, check_transform
-from manip.validate import real_array
+from manip.spatial import FloatArray, pose_distance
 
 __all__ = [
     "POSITION_TOL",
     "ORIENTATION_TOL",
-    "pose_errors",
-    "check_target",
     "analytic_solutions",
 ]
 
@@ -32,29 +28,6 @@ __all__ = [
 POSITION_TOL = 1e-9
 #: Largest orientation error [rad] of a returned solution.
 ORIENTATION_TOL = 1e-9
-
-
-def pose_errors(T: FloatArray, T_target: FloatArray) -> tuple[float, float]:
-    """Position [m] and orientation [rad] error between two poses.
-
-    The angle of ``R_targetᵀ R`` from ``‖R − R_target‖_F = 2√2 sin(θ/2)``, accurate near 0.
-    """
-    dp = float(np.linalg.norm(T[:3, 3] - T_target[:3, 3]))
-    chord = float(np.linalg.norm(T[:3, :3] - T_target[:3, :3])) / (2.0 * math.sqrt(2.0))
-    return dp, 2.0 * math.asin(min(1.0, chord))
-
-
-def check_target(T: ArrayLike, name: str = "T") -> FloatArray:
-    """Validate a target pose: finite 4×4, rotation block orthonormal with det +1, last row
-    ``[0, 0, 0, 1]`` (tolerance :data:`manip.spatial.ROTATION_TOL`).
-
-    Raises:
-        InvalidInput: naming what is wrong.
-    """
-    try:
-        return check_transform(real_array(T, name, finite=False), name=name)
-    except InvalidInput as exc:
-        raise InvalidInput(f"target pose: {exc}") from None
 
 
 # ---------------------------------------------------------------------- public entry point
@@ -109,7 +82,7 @@ def analytic_solutions(
         q, inside = wrap_toward_zero(q, revolute, lower, upper)
         if within_limits and not inside:
             continue
-        dp, dr = pose_errors(fk(robot, q, frame_name, limits="ignore"), T)
+        dp, dr = pose_distance(fk(robot, q, frame_name, limits="ignore"), T)
         if dp > POSITION_TOL or (not position_only and dr > ORIENTATION_TOL):
             continue
         if not any(same_solution(q, other, revolute) for other in out):
