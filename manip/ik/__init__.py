@@ -35,7 +35,6 @@ from manip.ik.result import (
     angular_distance,
     check_target,
     pose_errors,
-    wrap_into_limits,
 )
 from manip.model.robot import Robot
 from manip.safety import quote, require_count, require_memory
@@ -261,7 +260,8 @@ def solve_all(
         targets = np.repeat(T[None, :, :], seeds.shape[0], axis=0)
         out = kernel_solve(robot, fid, targets, seeds, fast)
         iterations = int(np.sum(out.iterations))
-        candidates = [wrap_into_limits(robot, out.q[k]) for k in np.flatnonzero(out.converged)]
+        converged = np.flatnonzero(out.converged)
+        candidates = list(robot.space.wrap(out.q[converged], toward="middle", outside="nearest"))
     found = []
     for q in candidates:
         dp, dr = pose_errors(robot, q, T, fid)

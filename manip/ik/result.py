@@ -105,31 +105,6 @@ def pose_errors(robot: Robot, q: FloatArray, T: FloatArray, frame_id: int) -> tu
     return pose_distance(M.homogeneous, T)
 
 
-def wrap_into_limits(robot: Robot, q: FloatArray) -> FloatArray:
-    """Shift revolute angles by multiples of 2π to lie in their limits when possible, else to
-    the representative nearest the middle of the limits (or in [−π, π) without limits)."""
-    q = np.array(q, dtype=float)
-    kinds = robot.joint_types()
-    lower, upper = robot.lower, robot.upper
-    for joint, kind in zip(list(robot.model.joints)[1:], kinds):
-        if kind != "revolute" or joint.nq != 1:
-            continue
-        i = joint.idx_q
-        lo, hi = lower[i], upper[i]
-        if not (math.isfinite(lo) and math.isfinite(hi)):
-            q[i] = (q[i] + math.pi) % (2 * math.pi) - math.pi
-            continue
-        mid = 0.5 * (lo + hi)
-        k = round((q[i] - mid) / (2 * math.pi))
-        candidate = q[i] - 2 * math.pi * k
-        for shift in (0.0, 2 * math.pi, -2 * math.pi):
-            if lo - 1e-12 <= candidate + shift <= hi + 1e-12:
-                candidate = candidate + shift
-                break
-        q[i] = candidate
-    return q
-
-
 def angular_distance(robot: Robot, a: FloatArray, b: FloatArray) -> float:
     """Distance between configurations with revolute angles compared modulo 2π [rad]/[m]."""
     d = np.asarray(a, dtype=float) - np.asarray(b, dtype=float)

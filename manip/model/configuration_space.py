@@ -232,36 +232,58 @@ class ConfigurationSpace:
         q = self._q(q)
         return bool(np.all(q >= self.lower - tol) and np.all(q <= self.upper + tol))
 
-    def wrap(self, q: ArrayLike, *, toward: str = "middle") -> np.ndarray:
-        """Shift limited revolute joints by whole turns into their limits where possible.
+    def wrap(
+        self,
+        q: ArrayLike,
+        *,
+        toward: str = "middle",
+        outside: str = "keep",
+        tol: float = 1e-9,
+    ) -> np.ndarray:
+        """Shift revolute joints by whole turns into their limits where possible.
+
+        The one wrapping rule of manip (IK restarts, closed forms and Cartesian paths use it).
+        Among the turns ``q + 2πk`` inside ``[lower − tol, upper + tol]`` the one nearest the
+        target is taken: the middle of the range (``toward="middle"``) or 0 (``"zero"``); it is
+        computed in O(1) however wide the limits. A revolute joint without limits is wrapped
+        into [−π, π].
 
         Args:
-            q: Configuration(s), shape ``(nq,)`` or ``(N, nq)``.
-            toward: Among the turns that land inside the limits, ``"middle"`` takes the one
-                nearest the middle of the range, ``"zero"`` the one nearest 0. A value no turn
-                brings inside is left as it is.
+            q: Configuration(s), shape ``(nq,)`` or ``(N, nq)`` [rad] / [m].
+            toward: ``"middle"`` or ``"zero"``.
+            outside: When no turn lands inside: ``"keep"`` leaves the value as it is,
+                ``"nearest"`` takes the turn nearest the target (check :meth:`contains` after).
+            tol: Slack of the limits [rad].
+
+        Returns:
+            The wrapped configuration(s), a new array.
+
+        Raises:
+            InvalidInput: an unknown ``toward`` or ``outside``, or a bad ``q``.
         """
         if toward not in ("middle", "zero"):
             raise InvalidInput(f"toward: expected 'middle' or 'zero', got {quote(toward)}")
+        if outside not in ("keep", "nearest"):
+            raise InvalidInput(f"outside: expected 'keep' or 'nearest', got {quote(outside)}")
         Q = _real_array(q, "q").copy()
+        turn = 2.0 * np.pi
         for s in self.slots:
             if s.kind.family != "revolute":
                 continue
             i = s.idx_q
             lo, hi = self.lower[i], self.upper[i]
+            value = Q[..., i]
             if not (np.isfinite(lo) and np.isfinite(hi)):
-                Q[..., i] = np.mod(Q[..., i] + np.pi, 2 * np.pi) - np.pi
+                Q[..., i] = np.remainder(value + np.pi, turn) - np.pi
                 continue
-            target = 0.5 * (lo + hi) if toward == "middle" else np.clip(0.0, lo, hi)
-            shifted = Q[..., i] + 2 * np.pi * np.round((target - Q[..., i]) / (2 * np.pi))
-            best = shifted.copy()
-            for turns in (-1, 1):  # the nearest-to-target turn may fall just outside
-                alt = shifted + 2 * np.pi * turns
-                inside = (alt >= lo - 1e-12) & (alt <= hi + 1e-12)
-                best_inside = (best >= lo - 1e-12) & (best <= hi + 1e-12)
-                best = np.where(inside & ~best_inside, alt, best)
-            ok = (best >= lo - 1e-12) & (best <= hi + 1e-12)
-            Q[..., i] = np.where(ok, best, Q[..., i])
+            target = 0.5 * (lo + hi) if toward == "middle" else 0.0
+            base = value - turn * np.round((value - target) / turn)  # the turn nearest target
+            k_lo = np.ceil((lo - tol - base) / turn)
+            k_hi = np.floor((hi + tol - base) / turn)
+            # |base − target + 2πk| grows with |k|: the allowed k nearest 0 is nearest target
+            best = base + turn * np.clip(0.0, k_lo, k_hi)
+            fallback = value if outside == "keep" else base
+            Q[..., i] = np.where(k_lo <= k_hi, best, fallback)
         return Q
 
     # ------------------------------------------------------------------ checks

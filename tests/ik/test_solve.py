@@ -345,10 +345,16 @@ def test_bad_arguments_are_invalid_input(call, message):
     assert not isinstance(info.value, ResourceLimitExceeded)
 
 
-def test_wide_joint_limits_wrap_in_constant_time():
-    from manip.ik.analytic import wrap_toward_zero
+def test_wide_joint_limits_wrap_in_constant_time(planar2r):
+    import pinocchio as pin
 
+    from manip.model.configuration_space import ConfigurationSpace
+
+    model = pin.Model(planar2r.model)
+    model.lowerPositionLimit = np.full(2, -9e5)  # ≈ 143 000 turns: no loop over the turns
+    model.upperPositionLimit = np.full(2, 9e5)
+    space = ConfigurationSpace(model)
     start = time.perf_counter()
-    q, inside = wrap_toward_zero(np.array([7.0]), [True], np.array([-1e15]), np.array([1e15]))
+    q = space.wrap(np.array([7.0, -7.0]), toward="zero", outside="nearest")
     assert time.perf_counter() - start < 0.1
-    assert inside and q[0] == pytest.approx(7.0 - 2 * math.pi)
+    assert space.contains(q) and q == pytest.approx([7.0 - 2 * math.pi, 2 * math.pi - 7.0])

@@ -6,6 +6,8 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
+import manip
+
 from manip.errors import InvalidInput
 from manip.model.configuration_space import ConfigurationSpace
 from manip.model.joints import joint_kind
@@ -131,3 +133,35 @@ def test_wrap_shifts_by_whole_turns():
     np.testing.assert_allclose(wrapped[:, 0], [2 * np.pi - 3.0, 0.1, np.pi - 0.1])
     np.testing.assert_allclose(space.wrap(np.array([4 * np.pi]), toward="zero"), [0.0], atol=1e-12)
     assert space.contains(wrapped[0]) and not space.contains(np.array([-3.0]))
+
+
+@pytest.mark.parametrize("name", ["puma560", "panda", "stanford", "scara"])
+@pytest.mark.parametrize("toward", ["middle", "zero"])
+@pytest.mark.parametrize("outside", ["keep", "nearest"])
+def test_wrap_takes_the_turn_nearest_the_target_inside_the_limits(name, toward, outside):
+    """Against brute force over ±20 turns: inside turns nearest the target, else the rule."""
+    robot = manip.load(name)
+    space = robot.space
+    rng = np.random.default_rng(7)
+    Q = rng.uniform(-20.0, 20.0, (400, robot.nq))
+    W = space.wrap(Q, toward=toward, outside=outside)
+    turns = 2 * np.pi * np.arange(-20, 21)
+    for q, w in zip(Q, W):
+        for s in space.slots:
+            i = s.idx_q
+            if s.kind.family != "revolute":
+                assert w[i] == q[i]
+                continue
+            lo, hi = space.lower[i], space.upper[i]
+            target = 0.5 * (lo + hi) if toward == "middle" else 0.0
+            cands = q[i] + turns
+            inside = cands[(cands >= lo - 1e-9) & (cands <= hi + 1e-9)]
+            if inside.size:
+                want = inside[np.argmin(np.abs(inside - target))]
+            elif outside == "keep":
+                want = q[i]
+            else:
+                want = cands[np.argmin(np.abs(cands - target))]
+            assert w[i] == pytest.approx(want, abs=1e-12)
+    with pytest.raises(InvalidInput, match="outside"):
+        space.wrap(Q[0], outside="clip")

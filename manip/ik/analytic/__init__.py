@@ -47,7 +47,7 @@ sin θ = c``) and :mod:`~manip.ik.analytic.solve` (:func:`analytic_solutions`).
 
 from __future__ import annotations
 
-from manip.ik.analytic.branches import DUPLICATE_TOL, same_solution, wrap_toward_zero
+from manip.ik.analytic.branches import DUPLICATE_TOL, same_solution
 from manip.ik.analytic.elementary import DEGENERATE_TOL, TANGENT_TOL, solve_trig
 from manip.ik.analytic.solve import (
     ORIENTATION_TOL,
@@ -75,6 +75,5 @@ __all__ = [
     "analytic_solutions",
     "solve_trig",
     "supports_analytic",
-    "wrap_toward_zero",
     "same_solution",
 ]

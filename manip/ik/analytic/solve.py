@@ -8,14 +8,14 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from manip.errors import InvalidInput
-from manip.ik.analytic.branches import same_solution, wrap_toward_zero
+from manip.ik.analytic.branches import same_solution
 from manip.ik.analytic.elementary import inverse_transform
 from manip.ik.analytic.pieper import pieper_solutions
 from manip.ik.analytic.planar import planar_solutions
 from manip.ik.analytic.structure import analytic_reason, frame_offset, robot_structure
 from manip.ik.result import check_target
 from manip.kinematics import fk
-from manip.model.robot import Robot
+from manip.model.robot import LIMIT_TOLERANCE, Robot
 from manip.spatial import FloatArray, pose_distance
 
 __all__ = [
@@ -79,7 +79,8 @@ def analytic_solutions(
     for q in raw:
         if not np.all(np.isfinite(q)):
             continue
-        q, inside = wrap_toward_zero(q, revolute, lower, upper)
+        q = robot.space.wrap(q, toward="zero", outside="nearest", tol=LIMIT_TOLERANCE)
+        inside = robot.space.contains(q, LIMIT_TOLERANCE)
         if within_limits and not inside:
             continue
         dp, dr = pose_distance(fk(robot, q, frame_name, limits="ignore"), T)

@@ -67,9 +67,8 @@ def classify(ctx: PathContext, k: int, knot: Knot, q_ref: FloatArray) -> dict[st
         groups=np.zeros(seeds.shape[0], dtype=np.int64),
     )
     if np.any(out.converged):
-        from manip.ik.result import wrap_into_limits
-
-        free = [wrap_into_limits(robot, out.q[i]) for i in np.flatnonzero(out.converged)]
+        converged = np.flatnonzero(out.converged)
+        free = list(robot.space.wrap(out.q[converged], toward="middle", outside="nearest"))
         best = min(free, key=lambda q: float(np.linalg.norm(q - q_ref)))
         return {"kind": "joint-limit", "q": best}
     return {
