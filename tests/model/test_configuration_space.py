@@ -7,7 +7,6 @@ import pinocchio as pin
 import pytest
 
 import manip
-
 from manip.errors import InvalidInput
 from manip.model.configuration_space import ConfigurationSpace
 from manip.model.joints import joint_kind
