@@ -100,6 +100,15 @@ class ConfigurationSpace:
         return out
 
     @cached_property
+    def _revolute_columns(self) -> tuple[np.ndarray, np.ndarray]:
+        """Columns of q of revolute joints with limits, and of those without."""
+        cols = np.array([s.idx_q for s in self.slots if s.kind.family == "revolute"], dtype=int)
+        if cols.size == 0:
+            return cols, cols
+        limited = np.isfinite(self.lower[cols]) & np.isfinite(self.upper[cols])
+        return cols[limited], cols[~limited]
+
+    @cached_property
     def value_bounds(self) -> tuple[np.ndarray, np.ndarray]:
         """Bounds of the joint values that :meth:`sample` draws from (shape ``(nv,)`` each).
 
@@ -227,6 +236,14 @@ class ConfigurationSpace:
         return np.asarray(pin.interpolate(self.model, self._q(q0), self._q(q1), float(s)))
 
     # ------------------------------------------------------------------ limits
+    def within_limits(self, Q: ArrayLike, tol: float = 1e-9) -> np.ndarray:
+        """Per configuration of ``Q`` (shape ``(N, nq)``), whether it is within the position
+        limits (``tol`` of slack); a boolean array of shape ``(N,)``."""
+        Q = _real_array(Q, "Q")
+        if Q.ndim != 2 or Q.shape[1] != self.nq:
+            raise InvalidInput(f"Q must have shape (N, {self.nq}), got {Q.shape}")
+        return np.all((Q >= self.lower - tol) & (Q <= self.upper + tol), axis=1)
+
     def contains(self, q: ArrayLike, tol: float = 1e-9) -> bool:
         """Whether ``q`` is within the position limits (``tol`` of slack)."""
         q = self._q(q)
@@ -266,24 +283,20 @@ class ConfigurationSpace:
         if outside not in ("keep", "nearest"):
             raise InvalidInput(f"outside: expected 'keep' or 'nearest', got {quote(outside)}")
         Q = _real_array(q, "q").copy()
+        bounded, free = self._revolute_columns
         turn = 2.0 * np.pi
-        for s in self.slots:
-            if s.kind.family != "revolute":
-                continue
-            i = s.idx_q
-            lo, hi = self.lower[i], self.upper[i]
-            value = Q[..., i]
-            if not (np.isfinite(lo) and np.isfinite(hi)):
-                Q[..., i] = np.remainder(value + np.pi, turn) - np.pi
-                continue
+        if free.size:
+            Q[..., free] = np.remainder(Q[..., free] + np.pi, turn) - np.pi
+        if bounded.size:
+            lo, hi = self.lower[bounded], self.upper[bounded]
+            value = Q[..., bounded]
             target = 0.5 * (lo + hi) if toward == "middle" else 0.0
             base = value - turn * np.round((value - target) / turn)  # the turn nearest target
             k_lo = np.ceil((lo - tol - base) / turn)
             k_hi = np.floor((hi + tol - base) / turn)
             # |base − target + 2πk| grows with |k|: the allowed k nearest 0 is nearest target
-            best = base + turn * np.clip(0.0, k_lo, k_hi)
-            fallback = value if outside == "keep" else base
-            Q[..., i] = np.where(k_lo <= k_hi, best, fallback)
+            best = base + turn * np.minimum(np.maximum(k_lo, 0.0), k_hi)
+            Q[..., bounded] = np.where(k_lo <= k_hi, best, value if outside == "keep" else base)
         return Q
 
     # ------------------------------------------------------------------ checks

@@ -164,3 +164,12 @@ def test_wrap_takes_the_turn_nearest_the_target_inside_the_limits(name, toward, 
             assert w[i] == pytest.approx(want, abs=1e-12)
     with pytest.raises(InvalidInput, match="outside"):
         space.wrap(Q[0], outside="clip")
+
+
+def test_within_limits_is_contains_per_row(puma):
+    space = puma.space
+    rng = np.random.default_rng(3)
+    Q = rng.uniform(space.lower - 0.3, space.upper + 0.3, (200, puma.nq))
+    assert space.within_limits(Q).tolist() == [space.contains(q) for q in Q]
+    with pytest.raises(InvalidInput, match=r"shape \(N, 6\)"):
+        space.within_limits(Q[0])

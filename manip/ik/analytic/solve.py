@@ -76,12 +76,14 @@ def analytic_solutions(
         raw = planar_solutions(table, T0F, XNF)
     position_only = structure.kind == "planar2r"
     out: list[FloatArray] = []
-    for q in raw:
-        if not np.all(np.isfinite(q)):
-            continue
-        q = robot.space.wrap(q, toward="zero", outside="nearest", tol=LIMIT_TOLERANCE)
-        inside = robot.space.contains(q, LIMIT_TOLERANCE)
-        if within_limits and not inside:
+    finite = [q for q in raw if np.all(np.isfinite(q))]
+    if not finite:
+        return out
+    space = robot.space  # every branch wrapped in one call
+    wrapped = space.wrap(np.array(finite), toward="zero", outside="nearest", tol=LIMIT_TOLERANCE)
+    inside = space.within_limits(wrapped, LIMIT_TOLERANCE)
+    for q, ok in zip(wrapped, inside):
+        if within_limits and not ok:
             continue
         dp, dr = pose_distance(fk(robot, q, frame_name, limits="ignore"), T)
         if dp > POSITION_TOL or (not position_only and dr > ORIENTATION_TOL):
