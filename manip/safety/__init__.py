@@ -7,6 +7,8 @@ every public reader uses these pieces instead of its own:
 * :mod:`~manip.safety.paths`: references confined to the allowed roots, safe file names;
 * :mod:`~manip.safety.output`: atomic, exclusive writing of files and folders;
 * :mod:`~manip.safety.budget`: size estimates checked against limits before allocating;
+* :mod:`~manip.safety.interrupts`: interrupts held back while an output is published or a
+  library that would swallow them is imported;
 * :mod:`~manip.safety.messages`: bounded quotes of values in error messages.
 """
 

@@ -18,15 +18,14 @@ from __future__ import annotations
 import errno
 import os
 import shutil
-import signal
 import tempfile
-import threading
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
 from manip.errors import InvalidInput, OutputError, OutputExists
 from manip.safety.inputs import describe_path
+from manip.safety.interrupts import interrupts_held
 
 _TEMP_PREFIX = ".manip-"
 
@@ -105,20 +104,6 @@ def _write_errors(out: Path) -> Iterator[None]:
 
 
 @contextmanager
-def _interrupts_held() -> Iterator[None]:
-    """SIGINT/SIGTERM held back (delivered afterwards) while a few renames complete."""
-    if threading.current_thread() is not threading.main_thread():
-        yield
-        return
-    held = {signal.SIGINT, signal.SIGTERM}
-    old = signal.pthread_sigmask(signal.SIG_BLOCK, held)
-    try:
-        yield
-    finally:
-        signal.pthread_sigmask(signal.SIG_SETMASK, old)
-
-
-@contextmanager
 def atomic_path(path: str | Path, *, force: bool = False) -> Iterator[Path]:
     """A temporary file path beside ``path``; on success it is renamed to ``path``.
 
@@ -140,7 +125,7 @@ def atomic_path(path: str | Path, *, force: bool = False) -> Iterator[Path]:
     try:
         with _write_errors(out):
             yield temp
-        with _write_errors(out), _interrupts_held():
+        with _write_errors(out), interrupts_held():
             os.chmod(temp, 0o666 & ~_umask())
             if force:
                 os.replace(temp, out)
@@ -207,7 +192,7 @@ def atomic_dir(path: str | Path, *, force: bool = False) -> Iterator[Path]:
     try:
         with _write_errors(out):
             yield temp
-        with _write_errors(out), _interrupts_held():
+        with _write_errors(out), interrupts_held():
             os.chmod(temp, 0o777 & ~_umask())
             existing = out.is_dir() and any(out.iterdir())
             if not existing:

@@ -320,3 +320,50 @@ def test_interrupt_during_start_up_is_one_line(tmp_path, delay):
         assert err.strip() == "manip: interrupted"
     assert not any(p.name.startswith(".manip-") for p in Path(tmp_path).iterdir())
     assert os.listdir(tmp_path) == []
+
+
+def test_an_interrupt_inside_interrupts_held_arrives_when_the_block_ends():
+    from manip.safety.interrupts import interrupts_held
+
+    done = []
+    with pytest.raises(KeyboardInterrupt):
+        with interrupts_held():
+            os.kill(os.getpid(), signal.SIGINT)
+            time.sleep(0.05)  # Python runs its handlers here: the held one only records
+            done.append("finished")
+    assert done == ["finished"]
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+
+
+def test_an_interrupt_while_trimesh_imports_stays_an_interrupt(tmp_path):
+    """trimesh turns a KeyboardInterrupt inside its imports into a placeholder that fails later
+    with a TypeError; yourdfpy (which imports it) is imported with interrupts held. The signal
+    is sent from inside trimesh's own import of ``trimesh.path`` (a meta-path hook)."""
+    template = (
+        "import os, signal, sys\n"
+        "class Interrupt:\n"
+        "    def find_spec(self, name, path=None, target=None):\n"
+        "        if name == 'trimesh.path':\n"
+        "            os.kill(os.getpid(), signal.SIGINT)\n"
+        "        return None\n"
+        "sys.meta_path.insert(0, Interrupt())\n"
+        "from manip.safety.interrupts import import_holding_interrupts\n"
+        "import importlib\n"
+        "try:\n"
+        "    {call}('yourdfpy')\n"
+        "except KeyboardInterrupt:\n"
+        "    print('interrupted')\n"
+        "import trimesh\n"
+        "print(type(trimesh.path).__name__)\n"
+    )
+    def run(call: str) -> subprocess.CompletedProcess:
+        script = template.format(call=call)
+        return subprocess.run(
+            [sys.executable, "-c", script], capture_output=True, text=True, cwd=tmp_path
+        )
+
+    held = run("import_holding_interrupts")
+    assert held.returncode == 0, held.stderr
+    assert held.stdout.split() == ["interrupted", "module"]
+    plain = run("importlib.import_module")  # what the hold prevents
+    assert plain.returncode == 1 and "'ExceptionWrapper'" in plain.stderr

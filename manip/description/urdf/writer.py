@@ -23,6 +23,7 @@ from manip.description.urdf.layout import (
     URDFOptions,
 )
 from manip.description.urdf.solids import Shape
+from manip.safety.interrupts import import_holding_interrupts
 from manip.spatial import FloatArray
 
 if TYPE_CHECKING:
@@ -77,7 +78,7 @@ def table_to_urdf(table: DHTable, options: URDFOptions | None = None) -> yourdfp
     Returns:
         A :class:`yourdfpy.URDF` (no scene graph built); ``urdf_string`` writes its XML.
     """
-    import yourdfpy
+    yourdfpy = import_holding_interrupts("yourdfpy")  # trimesh swallows an interrupt otherwise
 
     options = options or URDFOptions()
     layout = Layout(table, options.radius_for(table), options)
