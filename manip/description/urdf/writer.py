@@ -78,7 +78,8 @@ def table_to_urdf(table: DHTable, options: URDFOptions | None = None) -> yourdfp
     Returns:
         A :class:`yourdfpy.URDF` (no scene graph built); ``urdf_string`` writes its XML.
     """
-    yourdfpy = import_holding_interrupts("yourdfpy")  # trimesh swallows an interrupt otherwise
+    import_holding_interrupts("yourdfpy")  # trimesh, which it imports, swallows interrupts
+    import yourdfpy
 
     options = options or URDFOptions()
     layout = Layout(table, options.radius_for(table), options)
