@@ -100,7 +100,7 @@ class PieperArm:
             return "sa1=0"
         return "general"
 
-    def residual(self, x: FloatArray, r: float, z: float) -> FloatArray:
+    def residual(self, x: FloatArray, r: float | FloatArray, z: float | FloatArray) -> FloatArray:
         """The equation in joint 3 alone whose roots are the solutions (Craig §4.6).
 
         With ``k1 = h1``, ``k2 = −h2``, ``k3 = |h|² + a1²``, ``k4 = h3 cα1``:
@@ -111,8 +111,8 @@ class PieperArm:
 
         Args:
             x: Joint 3 values (θ3 [rad] or d3 [m]).
-            r: ``x² + y² + z²`` of the wrist centre [m²].
-            z: Its height in frame {0} [m].
+            r: ``x² + y² + z²`` of the wrist centre [m²] (an array broadcast against ``x``).
+            z: Its height in frame {0} [m] (likewise).
 
         Returns:
             The residual [m²] (or [m] when ``sα1 = 0``) at each ``x``.
