@@ -19,11 +19,21 @@ For the PUMA 560 (built-in D-H arm) and example-robot-data's Panda (fingers lock
   like-for-like comparison. A second loop also computes what the voxel map does per sample
   (``computeFrameJacobian`` and ``√det(J Jᵀ)``), on a fifth of the count.
 
+* ``volumes`` (``--volumes`` runs only this part): the spherical shell of a spherical RRP arm
+  (full θ1, θ2, a prismatic stroke 0.2 … 0.5 m: 4/3 π (0.5³ − 0.2³) = 0.4901 m³) at 1 cm and the
+  annulus of the planar 2R arm (π((l1 + l2)² − (l1 − l2)²) = 1.508 m²) at 5 mm, against their
+  closed forms, at sample counts doubling from a sparse start: before (the plain estimate,
+  occupied − ½ boundary cells, with its old error bar, 0.15 (2-D: 0.25) × boundary cells ×
+  cell) and after (:func:`manip.workspace.estimate.estimate_volume` and its error bar, the
+  N/2 → N change included), both from the same runs. Then the time to converge to 1 %: after,
+  ``compute_workspace(tolerance=0.01)`` (least of three runs); before, the first doubling at
+  which the plain estimate changed by ≤ 1 %, timed as a fixed run at that count.
+
 Times are ``time.perf_counter`` wall-clock, after a warm-up run that compiles the batch
 kernels. Thread pools are limited to one thread and the process is pinned to one CPU; the
 OpenBLAS variables are removed as in ``bench_fk.py``.
 
-Run: ``python benchmarks/bench_workspace.py [--quick] [--so3] [--no-memory]``.
+Run: ``python benchmarks/bench_workspace.py [--quick] [--so3] [--no-memory] [--volumes]``.
 """
 
 from __future__ import annotations
@@ -245,6 +255,104 @@ def describe(res: WorkspaceResult) -> None:
         )
 
 
+def analytic_arms() -> list[tuple[str, Robot, float, float, int, int]]:
+    """``(name, robot, exact, resolution, first samples, last samples)`` of the volume cases."""
+    from manip.description.dh import DHLink, DHTable
+
+    r1, r2 = 0.2, 0.5
+    shell = DHTable(
+        links=(
+            DHLink("revolute"),
+            DHLink("revolute", alpha=-math.pi / 2),
+            DHLink("prismatic", alpha=math.pi / 2, lower=r1, upper=r2),
+        ),
+        name="spherical_rrp",
+    )
+    l1, l2 = 0.4, 0.3  # the catalog's planar2r
+    return [
+        ("shell", load(shell), 4 / 3 * math.pi * (r2**3 - r1**3), 0.01, 187_500, 12_000_000),
+        ("annulus", load("planar2r"), math.pi * ((l1 + l2) ** 2 - (l1 - l2) ** 2), 0.005,
+         12_500, 1_600_000),
+    ]
+
+
+def _mark(value: float, bar: float, exact: float) -> str:
+    """An estimate with its bar, its relative error and whether the bar holds the truth."""
+    inside = "in" if abs(value - exact) <= bar else "OUT"
+    return f"{value:.4f} ± {bar:.4f} ({(value - exact) / exact:+6.1%}, {inside:>3})"
+
+
+def _least_time(repeats: int, robot: Robot, **options: Any) -> tuple[WorkspaceResult, float]:
+    """The result and the least wall-clock time of ``repeats`` identical runs."""
+    best, result = math.inf, None
+    for _ in range(repeats):
+        start = time.perf_counter()
+        result = compute_workspace(robot, manipulability=False, progress=False, **options)
+        best = min(best, time.perf_counter() - start)
+    assert result is not None
+    return result, best
+
+
+def bench_volume_case(
+    name: str, robot: Robot, exact: float, r: float, first: int, last: int
+) -> None:
+    """One closed-form case: the estimates at doubling sample counts, then the time to 1 %."""
+    compute_workspace(robot, samples=20_000, resolution=r, progress=False)  # warm-up
+    unit = "m²" if name == "annulus" else "m³"
+    factor = 0.25 if name == "annulus" else 0.15
+    run, _ = _least_time(
+        1, robot, samples=first, resolution=r, tolerance=1e-9, max_samples=last
+    )
+    rows = run.convergence.by_samples if run.convergence else []
+    cell = r**run.grid.dim
+    print(f"  {name}, {r * 100:g} cm cells, exact {exact:.4f} {unit}")
+    print("    samples      before: estimate ± bar (error)     after: estimate ± bar (error)")
+    plain_converged = None
+    for prev, row in zip(rows, rows[1:]):
+        plain = row.occupancy or 0.0
+        change = abs(plain - (prev.occupancy or 0.0)) / max(plain, 1e-300)
+        if row.samples >= first and plain_converged is None and change <= 0.01:
+            plain_converged = (row.samples, plain)
+        if row.samples < first:
+            continue
+        old_bar = factor * row.boundary * cell
+        new_bar = (row.error or 0.0) + abs(row.volume - prev.volume)
+        print(
+            f"    {row.samples:>10,}   {_mark(plain, old_bar, exact)}   "
+            f"{_mark(row.volume, new_bar, exact)}"
+        )
+    res, seconds = _least_time(
+        3, robot, samples=first, resolution=r, tolerance=0.01, max_samples=64 * last
+    )
+    inside = "in" if abs(res.measure - exact) <= res.volume_error else "OUT"
+    print(
+        f"    after: tolerance 1 % from {first:,}: {res.stopped_by} at {res.samples:,} "
+        f"samples in {seconds:.2f} s (least of 3; estimates "
+        f"{res.timing.get('estimate', 0.0):.2f} s of it), {res.measure:.4f} ± "
+        f"{res.volume_error:.4f} {unit} ({(res.measure - exact) / exact:+.2%}, truth {inside})"
+    )
+    if plain_converged is None:
+        print(f"    before: the plain estimate never changed by ≤ 1 % up to {last:,} samples")
+        return
+    n, value = plain_converged
+    _, seconds = _least_time(3, robot, samples=n, resolution=r)
+    print(
+        f"    before: the plain estimate first changed by ≤ 1 % at {n:,} samples "
+        f"({seconds:.2f} s as a fixed run, least of 3): {value:.4f} {unit} "
+        f"({(value - exact) / exact:+.2%})"
+    )
+
+
+def bench_volumes(args: argparse.Namespace) -> None:
+    """Accuracy of the volume (area) estimate against closed forms, before and after the
+    correction for under-sampling, and the time to converge to 1 %."""
+    print("\nvolume estimates against closed forms (before: the plain occupancy estimate)")
+    for name, robot, exact, r, first, last in analytic_arms():
+        if args.quick:
+            last = max(first * 8, last // 8)
+        bench_volume_case(name, robot, exact, r, first, last)
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="1 M map, 5 M reachability samples")
@@ -256,6 +364,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--so3", action="store_true", help="also a 1000-bin SO(3) index")
     parser.add_argument("--no-memory", dest="memory", action="store_false", help="skip tracemalloc")
     parser.add_argument("--keep-openblas-env", action="store_true", help="see bench_fk.py")
+    parser.add_argument(
+        "--volumes", action="store_true", help="only the volume accuracy against closed forms"
+    )
     args = parser.parse_args(argv)
     args.samples = args.samples or (1_000_000 if args.quick else 10_000_000)
     args.reach_samples = args.reach_samples or (5_000_000 if args.quick else 100_000_000)
@@ -272,8 +383,10 @@ def main(argv: list[str] | None = None) -> int:
     )
     if _OPENBLAS_REMOVED:
         print(f"  removed from the environment: {', '.join(_OPENBLAS_REMOVED)}")
-    for name in ROBOTS:
-        bench_robot(name, args)
+    if not args.volumes:
+        for name in ROBOTS:
+            bench_robot(name, args)
+    bench_volumes(args)
     return 0
 
 

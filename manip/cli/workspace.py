@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 from typing import Any
 
@@ -15,6 +16,9 @@ from manip.cli.common import (
 )
 from manip.safety import describe_path
 
+#: The Python names of the convergence options, and the command line's.
+_FLAGS = {"max_samples": "--sample-cap", "max_time": "--max-time", "tolerance": "--tolerance"}
+
 
 def _workspace_options(args: argparse.Namespace) -> dict[str, Any]:
     return {
@@ -25,13 +29,62 @@ def _workspace_options(args: argparse.Namespace) -> dict[str, Any]:
     }
 
 
+def _convergence_options(args: argparse.Namespace) -> dict[str, Any]:
+    """``tolerance``, ``max_samples`` and ``max_time`` from ``--tolerance``, ``--sample-cap``
+    and ``--max-time``, checked here so that a message names the flag.
+
+    Raises:
+        InvalidInput: a bad value, or a cap without ``--tolerance``.
+    """
+    from manip.errors import InvalidInput
+    from manip.workspace import WorkspaceOptions
+
+    given = {
+        "tolerance": args.tolerance,
+        "max_samples": args.sample_cap,
+        "max_time": args.max_time,
+    }
+    if all(v is None for v in given.values()):
+        return given
+    samples = args.samples if isinstance(args.samples, int) and args.samples >= 1 else 1
+    try:  # (a bad --samples is left to the command's own checks, and their message)
+        WorkspaceOptions(samples=samples, **given)
+    except InvalidInput as exc:
+        message = str(exc)
+        for name, flag in _FLAGS.items():
+            message = message.replace(name, flag)
+        raise InvalidInput(message) from None
+    return given
+
+
+def _convergence_line(result: Any) -> tuple[str, str | None]:
+    """The ``tolerance`` line of the text output and, when the tolerance was not met, the
+    warning for stderr."""
+    change = "—" if result.last_change is None else f"{100 * result.last_change:+.2f} %"
+    tol = f"{100 * result.tolerance:g} %"
+    if result.converged:
+        line = f"converged at {result.samples:,} samples (last change {change})"
+        return f"  tolerance      {tol}: {line}", None
+    cap = {"max_samples": "the sample cap", "max_time": "the time cap"}.get(
+        result.stopped_by or "", str(result.stopped_by)
+    )
+    text = (
+        f"not converged: stopped by {cap} at {result.samples:,} samples with the last change "
+        f"{change} (tolerance {tol}, sampling error "
+        f"{100 * result.sampling_error / max(abs(result.measure or 0.0), 1e-300):.2f} %)"
+    )
+    return f"  tolerance      {tol}: NOT CONVERGED, {text.removeprefix('not converged: ')}", text
+
+
 def cmd_workspace(args: argparse.Namespace) -> int:
     from manip.workspace import compute_workspace
 
+    caps = _convergence_options(args)
     robot = load_robot(args)
     result = compute_workspace(
         robot,
         **_workspace_options(args),
+        **caps,
         frame=args.frame,
         orientation_bins=args.orientation_bins,
         sampler=args.sampler,
@@ -50,6 +103,13 @@ def cmd_workspace(args: argparse.Namespace) -> int:
         "min_reach": data["min_reach"],
         "extents": data["extents"],
         "volume_error": data["volume_error"],
+        "occupancy_estimate": data["occupancy_estimate"],
+        "discretisation_error": data["discretisation_error"],
+        "sampling_error": data["sampling_error"],
+        "last_change": data["last_change"],
+        "tolerance": data["tolerance"],
+        "converged": data["converged"],
+        "stopped_by": data["stopped_by"],
     }
     if result.planar:
         headline.update(
@@ -66,9 +126,13 @@ def cmd_workspace(args: argparse.Namespace) -> int:
         if data["convergence"]
         else None
     )
+    status = 1 if result.converged is False else 0  # a tolerance not met: a negative answer
+    warning = _convergence_line(result)[1] if result.tolerance is not None else None
     if args.json:
         print(to_json(headline))
-        return 0
+        if warning:
+            print(f"manip workspace: warning: {warning}", file=sys.stderr)
+        return status
     unit, what = ("m²", "area") if result.planar else ("m³", "volume")
     measure = headline[what]
     hull = headline[f"hull_{what}"]
@@ -84,6 +148,11 @@ def cmd_workspace(args: argparse.Namespace) -> int:
     print(
         f"  reachable {what:<6} {fmt(measure)} ± {fmt(data['volume_error'], '.2g')} {unit}   "
         f"(convex hull of the samples {fmt(hull)} {unit})"
+    )
+    print(
+        f"  error bar      {fmt(data['discretisation_error'], '.2g')} {unit} from the cells, "
+        f"{fmt(data['sampling_error'], '.2g')} {unit} from the sampling; the occupied cells "
+        f"alone give {fmt(data['occupancy_estimate'])} {unit}"
     )
     if dexterous is not None:
         print(
@@ -104,12 +173,17 @@ def cmd_workspace(args: argparse.Namespace) -> int:
             f"{fmt(c['resolution_change'] and 100 * c['resolution_change'], '.2f')} % with the "
             "resolution"
         )
-    return 0
+    if result.tolerance is not None:
+        print(_convergence_line(result)[0])
+    if warning:
+        print(f"manip workspace: warning: {warning}", file=sys.stderr)
+    return status
 
 
 def cmd_report(args: argparse.Namespace) -> int:
     from manip.render.report import ReportOptions, write_report
 
+    caps = _convergence_options(args)
     out = output_dir(args.output, args.force)
     robot = load_robot(args)
     options = ReportOptions(
@@ -120,6 +194,7 @@ def cmd_report(args: argparse.Namespace) -> int:
         map_resolution=args.map_resolution,
         self_collision=args.self_collision,
         progress=False if args.quiet else None,
+        **caps,
     )
     path = write_report(robot, out, options, force=args.force, scene=not args.no_scene)
     scene = "" if args.no_scene else f", {describe_path(out / 'scene.html')}"
@@ -127,7 +202,19 @@ def cmd_report(args: argparse.Namespace) -> int:
         f"wrote {describe_path(path)}, {describe_path(out / 'report.json')}{scene}",
         file=sys.stderr,
     )
-    return 0
+    if options.tolerance is None:
+        return 0
+    ws = json.loads((out / "report.json").read_text(encoding="utf-8"))["workspace"]
+    if ws["converged"]:
+        return 0
+    change = "—" if ws["last_change"] is None else f"{100 * ws['last_change']:+.2f} %"
+    print(
+        f"manip report: warning: the workspace volume did not converge: stopped by "
+        f"{ws['stopped_by']} at {ws['samples']:,} samples with the last change {change} "
+        f"(tolerance {100 * options.tolerance:g} %)",
+        file=sys.stderr,
+    )
+    return 1
 
 
 
@@ -149,6 +236,7 @@ def register(sub: Any) -> None:
         help="orientation bins per cell for the reachability index (default: off)",
     )
     p.add_argument("--sampler", choices=["uniform", "sobol", "halton"], default="uniform")
+    add_convergence(p)
     p.add_argument("--json", action="store_true", help="print JSON (SI units)")
     p.set_defaults(func=cmd_workspace)
 
@@ -169,6 +257,7 @@ def register(sub: Any) -> None:
         metavar="N",
         help=f"grid points per axis of the singularity maps (default {defaults.map_resolution})",
     )
+    add_convergence(p)
     p.add_argument("-o", "--output", required=True, metavar="DIR", help="output folder")
     p.add_argument("--force", action="store_true", help="write into a folder that is not empty")
     p.add_argument("--no-scene", action="store_true", help="do not write the 3-D scene.html")
@@ -176,6 +265,33 @@ def register(sub: Any) -> None:
 
 
 
+
+
+def add_convergence(p: argparse.ArgumentParser) -> None:
+    """``--tolerance``, ``--sample-cap`` and ``--max-time``."""
+    p.add_argument(
+        "--tolerance",
+        type=float,
+        default=None,
+        metavar="REL",
+        help="keep doubling the samples until the volume estimate changes by at most REL "
+        "(relative, e.g. 0.01) from the previous count; exit status 1 when a cap stops it first",
+    )
+    p.add_argument(
+        "--sample-cap",
+        type=int,
+        default=None,
+        metavar="N",
+        help="with --tolerance: the most samples to draw (default 32 × --samples; "
+        "--max-samples still refuses larger requests)",
+    )
+    p.add_argument(
+        "--max-time",
+        type=float,
+        default=None,
+        metavar="S",
+        help="with --tolerance: the most seconds to spend drawing (default: no time cap)",
+    )
 
 
 def add_sampling(p: argparse.ArgumentParser, *, samples: int, resolution: float) -> None:

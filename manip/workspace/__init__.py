@@ -6,7 +6,9 @@
     from manip.workspace import compute_workspace
     robot = manip.load("puma560")
     result = compute_workspace(robot, samples=2_000_000, resolution=0.02, orientation_bins=100)
-    result.volume, result.hull_volume, result.max_reach, result.dexterous_volume
+    result.volume, result.volume_error, result.hull_volume, result.max_reach
+    stable = compute_workspace(robot, samples=1_000_000, tolerance=0.01, max_time=60.0)
+    stable.converged, stable.last_change, stable.samples
     image, extent = result.cross_section("z", 0.0, "reachability")
 
 How it works (each step in its module):
@@ -24,6 +26,8 @@ How it works (each step in its module):
   chunk's arrays (≈ 15 MB at the default chunk); a 10 M-sample Panda map peaks at ≈ 130 MiB
   traced, result included. Both, and the sample count, are checked against the limits of
   :mod:`manip.safety.budget` before the run starts.
+* :mod:`~manip.workspace.estimate`: the volume (area) from the per-cell counts, corrected for
+  under-sampling (cells inside the workspace that no sample reached), with its error bar.
 * :mod:`~manip.workspace.orientation`: equal-measure orientation bins (approach directions on
   the sphere, or SO(3)) for the reachability index.
 * :mod:`~manip.workspace.options`: the :class:`WorkspaceOptions`; :mod:`~manip.workspace.compute`
@@ -38,6 +42,7 @@ from __future__ import annotations
 
 from manip.workspace.accumulate import HISTOGRAM_BINS
 from manip.workspace.compute import FINE_CELLS_LIMIT, chunk_bytes, compute_workspace
+from manip.workspace.estimate import VolumeEstimate, estimate_volume, occupancy_estimate
 from manip.workspace.grid import (
     Grid,
     face_boundary,
@@ -47,7 +52,7 @@ from manip.workspace.grid import (
     memory_estimate,
     reach_bound,
 )
-from manip.workspace.options import WorkspaceOptions
+from manip.workspace.options import DEFAULT_CAP_FACTOR, WorkspaceOptions
 from manip.workspace.orientation import (
     ORIENTATION_MODES,
     OrientationBins,
@@ -66,6 +71,7 @@ from manip.workspace.sampling import (
 )
 
 __all__ = [
+    "DEFAULT_CAP_FACTOR",
     "DEFAULT_CHUNK",
     "FINE_CELLS_LIMIT",
     "HISTOGRAM_BINS",
@@ -78,10 +84,12 @@ __all__ = [
     "JointSpace",
     "OrientationBins",
     "SphereBins",
+    "VolumeEstimate",
     "WorkspaceOptions",
     "WorkspaceResult",
     "chunk_bytes",
     "compute_workspace",
+    "estimate_volume",
     "face_boundary",
     "grid_cells",
     "joint_limit_margin",
@@ -89,6 +97,7 @@ __all__ = [
     "make_grid",
     "manipulability",
     "memory_estimate",
+    "occupancy_estimate",
     "orientation_bins",
     "reach_bound",
     "sample_configurations",

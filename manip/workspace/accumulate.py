@@ -3,9 +3,11 @@
 :class:`Accumulator` holds one run's per-cell state (counts, manipulability sums and maxima,
 joint-limit margins, a far sample per cell for the hull, orientation-bin flags, an optional
 r/2 occupancy grid) and takes the poses of one chunk at a time; :class:`Histogram` bins the
-manipulability exactly whatever the chunking. :func:`convergence_row` is one estimate of the
-volume (area) from an occupancy grid; :func:`chain_changes` fills in the relative changes of a
-sweep; :func:`hull_measure` is scipy's convex hull volume (area).
+manipulability exactly whatever the chunking. :func:`counts_row` is one corrected estimate of
+the volume (area) from per-cell counts (:mod:`~manip.workspace.estimate`), as a convergence
+row, and :func:`convergence_row` the plain one from an occupancy grid; :func:`chain_changes`
+fills in the relative changes of a sweep; :func:`hull_measure` is scipy's convex hull volume
+(area).
 """
 
 from __future__ import annotations
@@ -16,7 +18,8 @@ import math
 import numpy as np
 
 from manip.spatial import FloatArray
-from manip.workspace.grid import Grid, cell_index, face_boundary, linear_index
+from manip.workspace.estimate import VolumeEstimate, estimate_volume, occupancy_estimate
+from manip.workspace.grid import Grid, cell_index, linear_index
 from manip.workspace.orientation import OrientationBins
 from manip.workspace.result import ConvergenceRow
 
@@ -143,31 +146,59 @@ class Accumulator:
         return np.count_nonzero(self.flags.reshape(self.grid.size, self.bins.n), axis=1)
 
     def row(self, samples: int) -> ConvergenceRow:
-        """The convergence row after ``samples`` draws (with the mean reachability index and
-        the dexterous cells when orientation bins are on)."""
-        occ = (self.counts > 0).reshape(self.grid.shape)
-        row = convergence_row(occ, self.grid, samples, None)
+        """The convergence row after ``samples`` draws (see :meth:`estimate_row`)."""
+        return self.estimate_row(samples)[0]
+
+    def estimate_row(self, samples: int) -> tuple[ConvergenceRow, VolumeEstimate]:
+        """The volume estimate after ``samples`` draws
+        (:func:`~manip.workspace.estimate.estimate_volume`) and its convergence row (with the
+        mean reachability index and the dexterous cells when orientation bins are on)."""
+        est = estimate_volume(self.counts.reshape(self.grid.shape), self.grid.cell)
+        row = ConvergenceRow(
+            samples,
+            self.grid.resolution,
+            est.volume,
+            est.occupied,
+            est.boundary,
+            None,
+            occupancy=est.occupancy,
+            error=est.error,
+        )
         reached = self.reached()
         if reached is not None and self.bins is not None and row.occupied:
             mean = float(reached.sum()) / (row.occupied * self.bins.n)
             dex = int(np.count_nonzero(reached == self.bins.n))
             row = dataclasses.replace(row, mean_index=mean, dexterous=dex)
-        return row
+        return row, est
 
 
 def convergence_row(
     occ: np.ndarray, grid: Grid, samples: int, previous: float | None
 ) -> ConvergenceRow:
-    """The volume (area) estimate of an occupancy grid after ``samples`` draws: occupied
-    cells minus half the boundary cells, times the cell; ``change`` relative to ``previous``
-    [m³] (``None``: no change given)."""
-    n = int(np.count_nonzero(occ))
-    nb = int(np.count_nonzero(face_boundary(occ))) if n else 0
-    volume = (n - 0.5 * nb) * grid.cell
+    """The plain volume (area) estimate of an occupancy grid after ``samples`` draws:
+    occupied cells minus half the boundary cells, times the cell; ``change`` relative to
+    ``previous`` [m³] (``None``: no change given)."""
+    volume, n, nb = occupancy_estimate(occ, grid.cell)
     change = None
     if previous is not None and volume > 0:
         change = (volume - previous) / volume
-    return ConvergenceRow(samples, grid.resolution, volume, n, nb, change)
+    return ConvergenceRow(samples, grid.resolution, volume, n, nb, change, occupancy=volume)
+
+
+def counts_row(counts: np.ndarray, grid: Grid, samples: int) -> ConvergenceRow:
+    """The corrected estimate of a grid of per-cell counts (``grid.shape``) as a convergence
+    row (no change filled in)."""
+    est = estimate_volume(counts, grid.cell)
+    return ConvergenceRow(
+        samples,
+        grid.resolution,
+        est.volume,
+        est.occupied,
+        est.boundary,
+        None,
+        occupancy=est.occupancy,
+        error=est.error,
+    )
 
 
 def chain_changes(rows: list[ConvergenceRow]) -> list[ConvergenceRow]:
@@ -198,5 +229,6 @@ __all__ = [
     "Histogram",
     "chain_changes",
     "convergence_row",
+    "counts_row",
     "hull_measure",
 ]

@@ -29,8 +29,10 @@ from manip.workspace.accumulate import (
     Histogram,
     chain_changes,
     convergence_row,
+    counts_row,
     hull_measure,
 )
+from manip.workspace.estimate import VolumeEstimate, pool_blocks
 from manip.workspace.grid import (
     Grid,
     face_boundary,
@@ -38,7 +40,6 @@ from manip.workspace.grid import (
     make_grid,
     manipulability,
     memory_estimate,
-    pool,
     reach_bound,
 )
 from manip.workspace.options import WorkspaceOptions
@@ -49,11 +50,6 @@ from manip.workspace.sampling import chunk_sizes, joint_limit_margin, joint_spac
 #: Largest r/2 occupancy grid (cells, one byte each) kept for the convergence table.
 FINE_CELLS_LIMIT = 96 * 2**20
 
-#: Discretisation error of the volume (area) estimate, as a fraction of the boundary layer
-#: (boundary cells × cell): 0.15 × surface × r in 3-D, 0.25 × perimeter × r in 2-D, the bounds
-#: the analytic tests (spherical shell, annulus) hold the estimate to.
-ERROR_FACTOR_3D = 0.15
-ERROR_FACTOR_2D = 0.25
 
 
 def _progress(show: bool | None, total: int, label: str) -> Any:
@@ -108,11 +104,12 @@ def _check_budget(
     Raises:
         ResourceLimitExceeded: over a limit (the message gives the estimate and the limit).
     """
-    require_count(options.samples, "workspace samples")
+    cap = options.sample_cap
+    require_count(cap, "workspace samples")
     nbins = bins.n if bins is not None else 0
     cells = grid_cells(radius, options.resolution, dim)
-    rows = min(options.samples, options.chunk)
-    kept = min(options.samples, options.keep_points)
+    rows = min(cap, options.chunk)
+    kept = min(cap, options.keep_points)
     need = memory_estimate(cells, 0, nbins, dim) + chunk_bytes(rows, robot.nv)
     need += 16.0 * kept * (4 + robot.nq)  # kept points, configurations, manipulability
     with_bins = f" with {nbins:,} orientation bins" if nbins else ""
@@ -148,16 +145,26 @@ def compute_workspace(
 
     Definitions:
 
-    * **volume** (area for planar arms): ``(occupied − ½ boundary) × cell``. A cell is
-      occupied when a kept sample's frame origin falls in it; a boundary cell is an occupied
-      cell with an empty face neighbour. Surface cells are on average half inside the
-      workspace, so counting them half removes the first-order discretisation error of the
-      plain count (``volume_occupied``, an overestimate by ≈ ¾ × surface × r). Undersampling
-      (empty cells inside) biases it low; the convergence table shows both effects.
-    * **volume_error**: the discretisation error to expect of ``volume``:
-      :data:`ERROR_FACTOR_3D` × boundary cells × cell (≈ 0.15 × surface × r; 0.25 × perimeter
-      × r in 2-D), the bound the analytic tests hold the estimate to. Undersampling comes on
-      top (see the convergence table).
+    * **volume** (area for planar arms): the per-cell sample counts' estimate of
+      :func:`~manip.workspace.estimate.estimate_volume`, corrected for under-sampling. A cell
+      is occupied when a kept sample's frame origin falls in it; a boundary cell is an
+      occupied cell with an empty face neighbour. The plain estimate,
+      ``occupancy_estimate = (occupied − ½ boundary) × cell``, counts surface cells half
+      (they are on average half inside), but every empty cell inside as outside, so it falls
+      far below the truth where the arm samples its workspace sparsely; the corrected one
+      counts the interior of the workspace whole and measures its sparse surface layer by
+      the ratio of the samples to the local density. With enough samples the two agree.
+    * **volume_error**: its error bar, ``discretisation_error + sampling_error``: the
+      discretisation error of the cells measured by occupancy (0.25 × their boundary cells ×
+      cell), the density ratio's 2σ and model error, and the change from N/2 to N samples
+      (:attr:`~manip.workspace.result.WorkspaceResult.last_change`). The analytic tests
+      (annulus, limited planar arm, spherical shell, cylinder) hold the truth inside it.
+    * **tolerance** (optional, with ``max_samples`` and ``max_time``): draw ``samples``, then
+      keep doubling the count (one stream: the configurations are those of a run with the
+      final count) until the estimate moved by at most ``tolerance`` (relative) since the
+      previous count and its own sampling error is within it too (``converged=True``,
+      ``stopped_by="tolerance"``), or a cap stops it (``converged=False``, ``stopped_by``
+      the cap, ``last_change`` the last change).
     * **hull_volume**: scipy's ``ConvexHull`` of one sample per boundary cell (the one farthest
       from the grid's centre): the hull of the reached positions to within one cell, and like
       any hull of samples a lower bound of the true hull; the cell estimate can exceed it by
@@ -173,10 +180,10 @@ def compute_workspace(
     * **joint-limit margin** of a cell: the largest, over its samples, of the minimum over the
       limited joints of ``min(q − lower, upper − q) / (½ range)``: 1 when some sample there
       has every joint at mid-range, 0 when every sample has a joint at a limit.
-    * **convergence**: the estimate after N/16, N/8, N/4, N/2 and N draws at r, and with all
-      draws at 2r (cells pooled), r and r/2 (a one-byte occupancy grid kept alongside, when
-      it fits in :data:`FINE_CELLS_LIMIT` cells and the memory limit), with the relative
-      changes.
+    * **convergence**: the estimate after N/16, N/8, N/4, N/2 and N draws at r (with a
+      tolerance: at every doubling too), and with all draws at 2r (counts pooled), r and r/2
+      (a one-byte occupancy grid kept alongside, when it fits in :data:`FINE_CELLS_LIMIT`
+      cells and the memory limit: its plain estimate), with the relative changes.
 
     Args:
         robot: The robot (:func:`manip.load` makes one from a name or a file).
@@ -190,8 +197,8 @@ def compute_workspace(
     Raises:
         InvalidInput: ``robot`` is not a Robot (a name is refused: load it first), a bad
             option (named), or a joint that cannot be sampled.
-        ResourceLimitExceeded: more samples or memory than the limits in force allow (the
-            message gives the estimate and the limit).
+        ResourceLimitExceeded: more samples (``max_samples`` with a tolerance) or memory
+            than the limits in force allow (the message gives the estimate and the limit).
         FrameNotFound: unknown frame.
     """
     from manip.kinematics import fk_batch
@@ -234,20 +241,26 @@ def compute_workspace(
     world = _self_collision_world(robot) if options.self_collision else None
 
     n = options.samples
-    marks = [max(1, n >> k) for k in (4, 3, 2, 1)] if options.convergence else []
-    marks = sorted(set(m for m in marks if m < n))
+    cap = options.sample_cap
+    tol = options.tolerance
+    marks = [max(1, n >> k) for k in ((4, 3, 2, 1) if options.convergence else (1,))]
+    checkpoints = sorted({m for m in marks if m < n} | set(_doublings(n, cap)))
+    stops = set(checkpoints)
     rejected = {"self_collision": 0, "min_manipulability": 0}
     kept_total = 0
     keep_p: list[FloatArray] = []
     keep_q: list[FloatArray] = []
     keep_w: list[FloatArray] = []
     kept_points = 0
-    by_samples: list[ConvergenceRow] = []
+    rows_n: list[ConvergenceRow] = []
+    estimates: list[VolumeEstimate] = []
+    stopped_by: str | None = None
     drawn = 0
-    bar = _progress(options.progress, n, f"workspace {robot.name}")
-    sizes = chunk_sizes(n, options.chunk, marks)
-    draws = chunk_sizes(n, options.chunk, marks)  # the same sizes again, for the stream
-    stream = unit_stream(space.dim, draws, seed=options.seed, sampler=options.sampler, total=n)
+    bar = _progress(options.progress, cap, f"workspace {robot.name}")
+    sizes = chunk_sizes(cap, options.chunk, checkpoints)
+    draws = chunk_sizes(cap, options.chunk, checkpoints)  # the same sizes, for the stream
+    stream = unit_stream(space.dim, draws, seed=options.seed, sampler=options.sampler, total=cap)
+    t_loop = time.perf_counter()
     try:
         for m in sizes:
             t0 = time.perf_counter()
@@ -286,28 +299,53 @@ def compute_workspace(
                 kept_points += take
             kept_total += Q.shape[0]
             drawn += m
-            if drawn in marks or (options.convergence and drawn == n):
-                by_samples.append(acc.row(drawn))
-            timing["accumulate"] += time.perf_counter() - t2
+            t3 = time.perf_counter()
+            timing["accumulate"] += t3 - t2
             if bar is not None:
                 bar.update(m)
+            if drawn in stops:
+                row, est = acc.estimate_row(drawn)
+                rows_n.append(row)
+                estimates.append(est)
+                timing["estimate"] = timing.get("estimate", 0.0) + time.perf_counter() - t3
+                if tol is not None and drawn >= n and _stable(estimates, tol):
+                    stopped_by = "tolerance"
+                    break
+            if tol is not None and options.max_time is not None and drawn < cap:
+                if _out_of_time(options.max_time, start, t_loop, drawn, drawn in stops,
+                                _next(checkpoints, drawn)):
+                    stopped_by = "max_time"
+                    break
     finally:
         if bar is not None:
             bar.close()
+    if tol is not None and stopped_by is None:
+        stopped_by = "max_samples"
+    if not rows_n or rows_n[-1].samples != drawn:  # a time cap cut a round
+        row, est = acc.estimate_row(drawn)
+        rows_n.append(row)
+        estimates.append(est)
+    by_samples = chain_changes(rows_n)
+    final = estimates[-1]
+    last_change = by_samples[-1].change
+    step = abs(final.volume - estimates[-2].volume) if len(estimates) > 1 else 0.0
+    sampling_error = final.sampling_error + step
+    n = drawn
 
     t_finish = time.perf_counter()
     occ = (acc.counts > 0).reshape(grid.shape)
     boundary = face_boundary(occ)
-    n_occ = int(np.count_nonzero(occ))
-    n_bnd = int(np.count_nonzero(boundary))
-    measure = (n_occ - 0.5 * n_bnd) * grid.cell
+    n_occ = final.occupied
+    n_bnd = final.boundary
+    measure = final.volume
     hull = hull_measure(acc.rep[boundary.reshape(-1)].astype(float))
 
     convergence = None
     if options.convergence:
-        by_samples = chain_changes(by_samples)
         coarse = Grid(grid.origin, 2 * grid.resolution, tuple(s // 2 for s in grid.shape))
-        by_res = [convergence_row(pool(occ, 2), coarse, n, None), by_samples[-1]]
+        pooled = pool_blocks(acc.counts.reshape(grid.shape), 2)
+        by_res = [counts_row(pooled, coarse, n), by_samples[-1]]
+        del pooled
         if fine is not None and acc.fine_occ is not None:
             by_res.append(convergence_row(acc.fine_occ.reshape(fine.shape), fine, n, None))
         by_res = chain_changes(by_res)
@@ -387,7 +425,7 @@ def compute_workspace(
         volume=None if planar else measure,
         area=measure if planar else None,
         volume_occupied=n_occ * grid.cell,
-        volume_error=(ERROR_FACTOR_2D if planar else ERROR_FACTOR_3D) * n_bnd * grid.cell,
+        volume_error=final.discretisation_error + sampling_error,
         hull_volume=None if planar else hull,
         hull_area=hull if planar else None,
         max_reach=acc.reach[1] if any_kept else None,
@@ -413,4 +451,62 @@ def compute_workspace(
         point_q=point_q,
         point_manipulability=point_w,
         timing=timing,
+        occupancy_estimate=final.occupancy,
+        discretisation_error=final.discretisation_error,
+        sampling_error=sampling_error,
+        last_change=last_change,
+        estimate_parts={
+            "block": float(final.block),
+            "interior": final.interior,
+            "ratio": final.ratio,
+            "measured": final.measured,
+        },
+        tolerance=tol,
+        converged=None if tol is None else stopped_by == "tolerance",
+        stopped_by=stopped_by,
     )
+
+
+def _doublings(n: int, cap: int) -> list[int]:
+    """``n, 2n, 4n, …`` below ``cap``, and ``cap``: the counts a run with a tolerance checks
+    (``[n]`` without one, when ``cap == n``)."""
+    out = [n]
+    while 2 * out[-1] < cap:
+        out.append(2 * out[-1])
+    if out[-1] < cap:
+        out.append(cap)
+    return out
+
+
+def _next(checkpoints: list[int], drawn: int) -> int:
+    """The first checkpoint after ``drawn``."""
+    return next(c for c in checkpoints if c > drawn)
+
+
+def _stable(estimates: list[VolumeEstimate], tol: float) -> bool:
+    """Whether the last estimate moved by at most ``tol`` (relative) from the one before
+    and its own sampling error is within ``tol`` × it too."""
+    if len(estimates) < 2:
+        return False
+    last, before = estimates[-1], estimates[-2]
+    if last.volume <= 0:
+        return before.volume <= 0
+    return (
+        abs(last.volume - before.volume) <= tol * last.volume
+        and last.sampling_error <= tol * last.volume
+    )
+
+
+def _out_of_time(
+    budget: float, start: float, t_loop: float, drawn: int, at_checkpoint: bool, upcoming: int
+) -> bool:
+    """Whether a run with a time cap of ``budget`` [s] should stop after ``drawn`` draws:
+    it is past the cap, or at a checkpoint the next round (to ``upcoming`` draws, at the
+    rate so far) would take it past."""
+    now = time.perf_counter()
+    if now - start >= budget:
+        return True
+    if not at_checkpoint:
+        return False
+    rate = (now - t_loop) / drawn
+    return now - start + rate * (upcoming - drawn) > budget

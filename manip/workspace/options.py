@@ -9,10 +9,13 @@ from typing import Any
 from manip.errors import InvalidInput
 from manip.kinematics.jacobians import TASK_ROWS
 from manip.safety import quote
-from manip.validate import choice, flag, number
+from manip.validate import choice, flag, number, positive
 from manip.workspace.grid import check_resolution
 from manip.workspace.orientation import ORIENTATION_MODES
 from manip.workspace.sampling import DEFAULT_CHUNK, check_count, check_sampler
+
+#: Default ``max_samples`` with a tolerance: this many times ``samples`` (five doublings).
+DEFAULT_CAP_FACTOR = 32
 
 
 @dataclass(frozen=True)
@@ -49,6 +52,19 @@ class WorkspaceOptions:
             installed).
         keep_points: Kept positions (and their configurations) returned for figures and
             scenes: the first ones kept.
+        tolerance: Keep drawing until the volume (area) estimate is stable within this
+            relative change (e.g. ``0.01``): ``samples`` are drawn first, then the count
+            doubles (the same stream continues) until the change from the previous count and
+            the estimate's own sampling error are both at most ``tolerance`` × the estimate,
+            or a cap stops it (the result then says ``converged=False``, with the last
+            change). ``None``: draw ``samples`` and stop.
+        max_samples: With ``tolerance``: the most configurations to draw (default
+            :data:`DEFAULT_CAP_FACTOR` × ``samples``); the last round is cut to it. The
+            sample limit in force applies to it.
+        max_time: With ``tolerance``: the most seconds to spend drawing (``None``: no time
+            cap). A round that would run past it is not started, and a run past it stops
+            after its current chunk; a run stopped by time depends on the machine's speed
+            (the result records the samples drawn).
     """
 
     samples: int = 1_000_000
@@ -66,6 +82,9 @@ class WorkspaceOptions:
     convergence: bool = True
     progress: bool | None = None
     keep_points: int = 100_000
+    tolerance: float | None = None
+    max_samples: int | None = None
+    max_time: float | None = None
 
     def __post_init__(self) -> None:
         for name, minimum in (("samples", 1), ("seed", 0), ("chunk", 1), ("keep_points", 0)):
@@ -85,6 +104,40 @@ class WorkspaceOptions:
             choice(self.task, "task", tuple(TASK_ROWS))
         if self.min_manipulability is not None:
             self._set("min_manipulability", self._threshold())
+        self._check_caps()
+
+    def _check_caps(self) -> None:
+        """``tolerance``, ``max_samples`` and ``max_time``, checked and normalised."""
+        if self.tolerance is None:
+            for name in ("max_samples", "max_time"):
+                if getattr(self, name) is not None:
+                    raise InvalidInput(f"{name} caps a run with a tolerance: set tolerance too")
+            return
+        tol = positive(self.tolerance, "tolerance (a relative change)")
+        if tol > 1.0:
+            raise InvalidInput(
+                f"tolerance is a relative change, at most 1, got {quote(self.tolerance)}"
+            )
+        self._set("tolerance", tol)
+        if self.max_samples is not None:
+            cap = check_count(self.max_samples, "max_samples")
+            if cap < self.samples:
+                raise InvalidInput(
+                    f"max_samples ({cap:,}) must be at least samples ({self.samples:,})"
+                )
+            self._set("max_samples", cap)
+        if self.max_time is not None:
+            self._set("max_time", positive(self.max_time, "max_time [s]"))
+
+    @property
+    def sample_cap(self) -> int:
+        """The most configurations this run may draw: ``samples`` without a tolerance,
+        else ``max_samples`` (default :data:`DEFAULT_CAP_FACTOR` × ``samples``)."""
+        if self.tolerance is None:
+            return self.samples
+        if self.max_samples is not None:
+            return self.max_samples
+        return DEFAULT_CAP_FACTOR * self.samples
 
     def _set(self, name: str, value: Any) -> None:
         object.__setattr__(self, name, value)
@@ -117,4 +170,4 @@ class WorkspaceOptions:
         return dataclasses.replace(self, **changes)
 
 
-__all__ = ["WorkspaceOptions"]
+__all__ = ["DEFAULT_CAP_FACTOR", "WorkspaceOptions"]

@@ -43,8 +43,9 @@ class ConvergenceRow:
     Attributes:
         samples: Configurations drawn so far.
         resolution: Cell edge [m].
-        volume: Estimate [m³] (area [m²] for planar arms): occupied cells minus half the boundary
-            cells, times the cell volume.
+        volume: Estimate [m³] (area [m²] for planar arms): the corrected estimate of
+            :func:`~manip.workspace.estimate.estimate_volume` where the row has per-cell
+            counts, else (the r/2 row, kept as occupancy only) the plain one.
         occupied: Occupied cells.
         boundary: Boundary cells (occupied with an empty face neighbour).
         change: Relative change ``(V − V_prev) / V`` from the previous row of the same sweep
@@ -52,6 +53,10 @@ class ConvergenceRow:
         mean_index: Mean reachability index over the occupied cells (rows of
             ``by_samples`` when orientation bins are on, else ``None``).
         dexterous: Dexterous cells (same rows).
+        occupancy: The plain estimate, occupied cells minus half the boundary cells, times
+            the cell volume [m³] ([m²]).
+        error: The estimate's error bar without the change term (discretisation + sampling)
+            [m³] ([m²]); ``None`` where there are no counts.
     """
 
     samples: int
@@ -62,6 +67,8 @@ class ConvergenceRow:
     change: float | None
     mean_index: float | None = None
     dexterous: int | None = None
+    occupancy: float | None = None
+    error: float | None = None
 
 
 @dataclass(frozen=True)
@@ -69,10 +76,13 @@ class Convergence:
     """How the volume estimate moves with the sample count and the resolution.
 
     Attributes:
-        by_samples: At the requested resolution, after N/16, N/8, N/4, N/2 and N samples.
-        by_resolution: With all N samples, at 2r, r and (when the grid is affordable) r/2.
-        samples_change: Relative change between N/2 and N samples at r (the last row of
-            ``by_samples``): a small value says more samples would change little.
+        by_samples: At the requested resolution, after N/16, N/8, N/4, N/2 and N samples
+            (with a tolerance: after ``samples``/16 … ``samples`` and then at every doubling
+            up to the N drawn).
+        by_resolution: With all N samples, at 2r, r and (when the grid is affordable) r/2
+            (its occupancy alone: the plain estimate).
+        samples_change: Relative change between the last two rows of ``by_samples`` (N/2 and
+            N samples at r): a small value says more samples would change little.
         resolution_change: Relative change from r to the next resolution in
             ``by_resolution`` (r/2 if computed, else the change from 2r to r): the
             discretisation error at this sample count, including the undersampling of finer
@@ -98,6 +108,8 @@ class Convergence:
                     "change": _number(r.change),
                     "mean_index": _number(r.mean_index),
                     "dexterous": r.dexterous,
+                    "occupancy": _number(r.occupancy),
+                    "error": _number(r.error),
                 }
                 for r in items
             ]
@@ -129,11 +141,12 @@ class WorkspaceResult:
             ``min_manipulability``).
         planar: Whether the frame moves in the base XY plane (a pixel grid in that plane).
         resolution: Cell edge [m].
-        volume: Reachable volume [m³] (``None`` for planar arms).
-        area: Reachable area [m²] (planar arms, else ``None``).
+        volume: Reachable volume [m³] (``None`` for planar arms), corrected for
+            under-sampling (:func:`~manip.workspace.estimate.estimate_volume`).
+        area: Reachable area [m²] (planar arms, else ``None``), the same way.
         volume_occupied: Occupied cells × cell volume (area) — an upper estimate.
-        volume_error: Discretisation error to expect of ``volume`` (``area``) [m³] / [m²]:
-            0.15 × boundary cells × cell volume (0.25 × … in 2-D).
+        volume_error: The error bar of ``volume`` (``area``) [m³] / [m²]:
+            ``discretisation_error + sampling_error``.
         hull_volume: Convex-hull volume [m³] of the reached positions (``None`` if planar).
         hull_area: Convex-hull area [m²] (planar arms).
         max_reach: Largest distance of the frame origin from the base origin [m] (in the plane
@@ -167,7 +180,25 @@ class WorkspaceResult:
         point_q: Their configurations ``(K, nq)``.
         point_manipulability: Their manipulability (length K; ``None`` when off).
         timing: Seconds spent (``total``, ``sampling``, ``kinematics``, ``collision``,
-            ``accumulate``, ``finish``); not part of :meth:`to_dict` (which must repeat exactly).
+            ``accumulate``, ``estimate``, ``finish``); not part of :meth:`to_dict` (which must
+            repeat exactly).
+        occupancy_estimate: The plain estimate [m³] / [m²], occupied minus half the boundary
+            cells, times the cell (what ``volume`` was before the correction; low when cells
+            inside stayed empty).
+        discretisation_error: The part of ``volume_error`` that finer cells, not more
+            samples, reduce [m³] / [m²].
+        sampling_error: The part that more samples reduce [m³] / [m²]: the density ratio's
+            2σ and model terms plus ``|last_change|`` × the estimate.
+        last_change: Relative change of the estimate from the previous count (N/2 without a
+            tolerance, the previous doubling with one, the last complete one when a time cap
+            cut a round) to N: ``(V − V_prev) / V``.
+        estimate_parts: How the estimate was made: ``block`` (edge [cells]), ``interior``,
+            ``ratio`` and ``measured`` (the volumes of the interior blocks, of the layer
+            blocks measured by the density ratio and by occupancy) [m³] / [m²].
+        tolerance: The tolerance asked for (``None``: a fixed sample count).
+        converged: With a tolerance: whether it was met (``|last_change|`` and the sampling
+            error within ``tolerance`` × the estimate) before a cap; ``None`` without one.
+        stopped_by: With a tolerance: ``"tolerance"``, ``"max_samples"`` or ``"max_time"``.
     """
 
     robot: str
@@ -207,6 +238,14 @@ class WorkspaceResult:
     point_q: FloatArray
     point_manipulability: FloatArray | None
     timing: dict[str, float] = field(default_factory=dict)
+    occupancy_estimate: float | None = None
+    discretisation_error: float | None = None
+    sampling_error: float | None = None
+    last_change: float | None = None
+    estimate_parts: dict[str, float] | None = None
+    tolerance: float | None = None
+    converged: bool | None = None
+    stopped_by: str | None = None
 
     # ------------------------------------------------------------------ derived
     @property
@@ -356,6 +395,18 @@ class WorkspaceResult:
             "orientation": self.orientation,
             "task": self.task,
             "convergence": self.convergence.to_dict() if self.convergence else None,
+            "occupancy_estimate": _number(self.occupancy_estimate),
+            "discretisation_error": _number(self.discretisation_error),
+            "sampling_error": _number(self.sampling_error),
+            "last_change": _number(self.last_change),
+            "estimate_parts": (
+                {k: _number(v) for k, v in self.estimate_parts.items()}
+                if self.estimate_parts is not None
+                else None
+            ),
+            "tolerance": _number(self.tolerance),
+            "converged": self.converged,
+            "stopped_by": self.stopped_by,
             "grid": {
                 "origin": [float(v) for v in self.grid.origin],
                 "resolution": self.grid.resolution,

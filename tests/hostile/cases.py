@@ -241,6 +241,22 @@ ALLOCATIONS = threat("unbounded allocations and time", [
          "20000", "--map-resolution", "100000", "--quiet", needles=(LIMIT_OPTION,)),
     case("dh-1000-links-workspace", "workspace", "{input:dh-1000-links}", "--samples", "1000",
          "--quiet", exits=OK_OR_BAD, slow=True),
+    # --tolerance keeps drawing: the cap on samples meets the sample limit, and a time cap
+    # or a cap too small for the tolerance ends in "not converged" (exit 1), one warning line.
+    case("ws-sample-cap-1e12", "workspace", PUMA, "--samples", "1000", "--tolerance", "0.01",
+         "--sample-cap", "1000000000000", "--quiet", needles=(LIMIT_OPTION,),
+         forbid=NOT_AN_OPTION),
+    case("ws-tolerance-default-cap-over-limit", "workspace", PUMA, "--samples", "100000000",
+         "--tolerance", "0.01", "--quiet", needles=("--max-samples",)),
+    case("ws-tolerance-unmet-sample-cap", "workspace", PLANAR, "--samples", "2000",
+         "--resolution", "0.005", "--tolerance", "1e-9", "--sample-cap", "9000", "--quiet",
+         exits=NO, needles=("not converged",)),
+    case("ws-tolerance-unmet-max-time", "workspace", PLANAR, "--samples", "20000",
+         "--resolution", "0.002", "--tolerance", "1e-9", "--sample-cap", "100000000",
+         "--max-time", "1e-9", "--quiet", exits=NO, needles=("not converged",)),
+    case("report-sample-cap-1e12", "report", PUMA, "-o", "{out}/report", "--samples", "1000",
+         "--tolerance", "0.01", "--sample-cap", "1000000000000", "--quiet",
+         needles=(LIMIT_OPTION,)),
     case("dh-100000-links-show", "show", "{input:dh-100000-links}", exits=OK_OR_BAD,
          slow=True),
     case("dh-50mb-description-show", "show", "{input:dh-50mb-description}", exits=OK_OR_BAD,
@@ -262,6 +278,9 @@ ALLOCATIONS = threat("unbounded allocations and time", [
 ])
 
 # ---------------------------------------------------------------------- 5. malformed input
+#: A number too large for a float: 10^400.
+HUGE_NUMBER = "1" + "0" * 400
+
 MALFORMED = threat("malformed robots, files and options", [
     # URDFs
     case("urdf-lower-above-upper-show", "show", "{input:urdf-lower-above-upper}",
@@ -313,6 +332,29 @@ MALFORMED = threat("malformed robots, files and options", [
          needles=("samples",)),
     case("ws-seed-negative", "workspace", PUMA, "--samples", "1000", "--seed", "-1", "--quiet",
          needles=("seed",)),
+    *(case(f"ws-tolerance-{name}", "workspace", PUMA, "--samples", "1000", "--tolerance",
+           value, "--quiet", needles=("--tolerance",), forbid=NOT_AN_OPTION)
+      for name, value in (("zero", "0"), ("negative", "-0.01"), ("nan", "nan"),
+                          ("inf", "inf"), ("over-one", "2"), ("text", "1%"),
+                          ("huge", HUGE_NUMBER))),
+    *(case(f"ws-max-time-{name}", "workspace", PUMA, "--samples", "1000", "--tolerance",
+           "0.01", "--max-time", value, "--quiet", needles=("--max-time",),
+           forbid=NOT_AN_OPTION)
+      for name, value in (("zero", "0"), ("negative", "-1"), ("nan", "nan"), ("inf", "inf"),
+                          ("text", "1h"))),
+    case("ws-sample-cap-below-samples", "workspace", PUMA, "--samples", "5000", "--tolerance",
+         "0.01", "--sample-cap", "100", "--quiet", needles=("--sample-cap",),
+         forbid=NOT_AN_OPTION),
+    case("ws-sample-cap-negative", "workspace", PUMA, "--samples", "1000", "--tolerance",
+         "0.01", "--sample-cap", "-5", "--quiet", needles=("--sample-cap",)),
+    case("ws-sample-cap-float", "workspace", PUMA, "--samples", "1000", "--tolerance", "0.01",
+         "--sample-cap", "1e6", "--quiet", needles=("--sample-cap",)),
+    case("ws-sample-cap-without-tolerance", "workspace", PUMA, "--samples", "1000",
+         "--sample-cap", "5000", "--quiet", needles=("--tolerance",)),
+    case("ws-max-time-without-tolerance", "workspace", PUMA, "--samples", "1000",
+         "--max-time", "5", "--quiet", needles=("--tolerance",)),
+    case("report-tolerance-zero", "report", PUMA, "-o", "{out}/report", "--samples", "1000",
+         "--tolerance", "0", "--quiet", needles=("--tolerance",)),
     case("map-resolution-zero", "singularity-map", PUMA, "--joints", "2", "3", "--resolution",
          "0", "-o", "{out}/map.png", needles=("resolution",)),
     case("report-samples-zero", "report", PUMA, "-o", "{out}/report", "--samples", "0",

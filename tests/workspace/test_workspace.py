@@ -20,11 +20,10 @@ import tracemalloc
 import numpy as np
 import pinocchio as pin
 import pytest
-from scipy.integrate import quad
 
 import manip
 from manip.description import catalog
-from manip.description.dh import DHLink, DHTable, tool_from_xyz_rpy
+from manip.description.dh import tool_from_xyz_rpy
 from manip.errors import InvalidInput, ResourceLimitExceeded
 from manip.model.collision import robot_world
 from manip.safety import resource_limits
@@ -44,23 +43,9 @@ from manip.workspace import (
     sphere_bins,
 )
 from manip.workspace.sampling import chunk_sizes
+from workspace.arms import L1, L2, quarter_area, quarter_arm, spherical_rrp
 
-L1, L2 = catalog.PLANAR2R_L1, catalog.PLANAR2R_L2
 QUIET = {"progress": False}
-
-
-def spherical_rrp(r1: float, r2: float) -> manip.Robot:
-    """θ1 about Z0, θ2 about the horizontal Z2 through the same point, d3 along the boom Z3
-    (modified D-H, all offsets zero): the tool sits at distance d3 from the base origin."""
-    table = DHTable(
-        links=(
-            DHLink("revolute"),
-            DHLink("revolute", alpha=-math.pi / 2),
-            DHLink("prismatic", alpha=math.pi / 2, lower=r1, upper=r2),
-        ),
-        name="spherical_rrp",
-    )
-    return manip.load(table)
 
 
 # ---------------------------------------------------------------------- analytic answers
@@ -82,32 +67,9 @@ def test_planar2r_annulus_area(planar2r):
     assert w.volume_occupied > w.area
 
 
-def _quarter_area() -> float:
-    """θ1 ∈ [0, π/2], θ2 full. For fixed θ1 the tip runs round the circle of radius l2 about the
-    elbow l1·u(θ1); a point at distance ρ and polar angle ψ is on it when ψ − θ1 = ±δ(ρ),
-    cos δ = (ρ² + l1² − l2²) / (2 ρ l1). So ψ ∈ [−δ, π/2 − δ] ∪ [δ, π/2 + δ]: an angular measure
-    of π/2 + min(2δ, π/2) (δ stays below 3π/4 here, no wrap-around), and the area is
-    ∫ ρ (π/2 + min(2δ(ρ), π/2)) dρ over l1 − l2 ≤ ρ ≤ l1 + l2. The kinks (2δ = π/2) are at the
-    roots of ρ² − √2 l1 ρ + (l1² − l2²) = 0."""
-
-    def measure(rho: float) -> float:
-        c = (rho * rho + L1 * L1 - L2 * L2) / (2 * rho * L1)
-        delta = math.acos(min(1.0, max(-1.0, c)))
-        return rho * (math.pi / 2 + min(2 * delta, math.pi / 2))
-
-    kinks = sorted(np.roots([1.0, -math.sqrt(2) * L1, L1 * L1 - L2 * L2]).real)
-    area, _ = quad(measure, L1 - L2, L1 + L2, points=kinks, limit=200, epsabs=1e-12)
-    return area
-
-
 def test_planar_arm_with_a_limited_joint():
-    table = DHTable(
-        links=(DHLink("revolute", lower=0.0, upper=math.pi / 2), DHLink("revolute", a=L1)),
-        tool=tool_from_xyz_rpy([L2, 0, 0]),
-        name="planar2r_quarter",
-    )
-    robot = manip.load(table)
-    exact = _quarter_area()
+    robot = quarter_arm()
+    exact = quarter_area()
     assert exact == pytest.approx(0.655132, abs=1e-6)
     # Perimeter bound: the two arcs plus two circles of radius l2.
     perimeter = (math.pi / 2) * ((L1 + L2) + (L1 - L2)) + 2 * (2 * math.pi * L2)

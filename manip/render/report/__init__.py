@@ -43,6 +43,11 @@ class ReportOptions:
         task: Task space (default: by arm, see :func:`manip.singularity.default_task`).
         self_collision: Drop self-colliding samples from the workspace.
         progress: Progress bars on a terminal (``None``: when stderr is a terminal).
+        tolerance: Keep doubling the workspace samples until the volume estimate is stable
+            within this relative change (``None``: draw ``samples``); see
+            :class:`~manip.workspace.WorkspaceOptions`. The report says whether it was met.
+        max_samples: With ``tolerance``: the most workspace samples.
+        max_time: With ``tolerance``: the most seconds of workspace sampling.
     """
 
     samples: int = 5_000_000
@@ -55,6 +60,9 @@ class ReportOptions:
     task: str | None = None
     self_collision: bool = False
     progress: bool | None = None
+    tolerance: float | None = None
+    max_samples: int | None = None
+    max_time: float | None = None
 
     def __post_init__(self) -> None:
         for name in ("samples", "orientation_bins", "map_resolution", "distribution_samples"):
@@ -67,6 +75,17 @@ class ReportOptions:
             raise InvalidInput(f"resolution must be a positive length [m], got {self.resolution!r}")
         if self.map_resolution < 3:
             raise InvalidInput("map_resolution must be at least 3")
+        from manip.workspace import WorkspaceOptions
+
+        caps = WorkspaceOptions(
+            samples=self.samples,
+            tolerance=self.tolerance,
+            max_samples=self.max_samples,
+            max_time=self.max_time,
+        )
+        object.__setattr__(self, "tolerance", caps.tolerance)
+        object.__setattr__(self, "max_samples", caps.max_samples)
+        object.__setattr__(self, "max_time", caps.max_time)
 
 
 @dataclass
@@ -239,6 +258,9 @@ def build_report(robot: Robot, options: ReportOptions | None = None) -> Report:
         self_collision=options.self_collision,
         progress=options.progress,
         keep_points=min(options.samples, 60_000),
+        tolerance=options.tolerance,
+        max_samples=options.max_samples,
+        max_time=options.max_time,
     )
     workspace = ws.to_dict()
     add_figure(
