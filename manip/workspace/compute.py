@@ -349,11 +349,18 @@ def compute_workspace(
         if fine is not None and acc.fine_occ is not None:
             by_res.append(convergence_row(acc.fine_occ.reshape(fine.shape), fine, n, None))
         by_res = chain_changes(by_res)
+        if len(by_res) == 3:  # r/2 has occupancy only (no counts): compare like with like
+            fine_row, at_r = by_res[2], by_res[1]
+            change = None
+            if fine_row.volume > 0 and at_r.occupancy is not None:
+                change = (fine_row.volume - at_r.occupancy) / fine_row.volume
+            by_res[2] = dataclasses.replace(fine_row, change=change)
         convergence = Convergence(
             by_samples=by_samples,
             by_resolution=by_res,
             samples_change=by_samples[-1].change if len(by_samples) > 1 else None,
-            resolution_change=by_res[-1].change if len(by_res) == 3 else by_res[1].change,
+            # the corrected estimates at 2r and r (r/2 is plain occupancy, see above)
+            resolution_change=by_res[1].change,
         )
 
     counts = acc.counts.reshape(grid.shape)

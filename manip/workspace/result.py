@@ -83,10 +83,9 @@ class Convergence:
             (its occupancy alone: the plain estimate).
         samples_change: Relative change between the last two rows of ``by_samples`` (N/2 and
             N samples at r): a small value says more samples would change little.
-        resolution_change: Relative change from r to the next resolution in
-            ``by_resolution`` (r/2 if computed, else the change from 2r to r): the
-            discretisation error at this sample count, including the undersampling of finer
-            cells.
+        resolution_change: Relative change of the corrected estimate from 2r to r: the
+            discretisation error at this sample count. (The r/2 row holds occupancy only; its
+            ``change`` is against the plain occupancy at r, like with like.)
     """
 
     by_samples: list[ConvergenceRow]
