@@ -1,8 +1,10 @@
 """Inverse kinematics (REFERENCE chapter 4) on the Robot model.
 
-Every solver answers with one :class:`IKResult`, and ``success`` means that Pinocchio's FK of the
-returned configuration meets both tolerances (position [m], orientation [rad]); an unreachable
-target is a failure that carries the closest configuration found and its residual.
+Every solver answers with one :class:`IKResult`, and ``success`` means that the FK of the
+returned configuration meets both tolerances (position [m], orientation [rad]): Pinocchio's,
+or on the compiled fast path the kernel's own FK, verified against Pinocchio when the kernel is
+loaded; an unreachable target is a failure that carries the closest configuration found and
+its residual.
 
 * :func:`solve` with ``solver="fast"`` (default): damped least squares / Levenberg–Marquardt with
   adaptive damping on the compiled batch kernel (:mod:`manip.ik.fast`), joint limits
@@ -27,7 +29,18 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from manip.errors import InvalidInput
-from manip.ik.numeric import FastOptions, random_starts, solve_fast
+from manip.ik.numeric import (
+    FastOptions,
+    default_start,
+    lean_solve,
+    lean_solver,
+    quick_key,
+    quick_solve,
+    random_starts,
+    remember_quick,
+    solve_fast,
+    solve_targets,
+)
 from manip.ik.result import (
     TOL_ORIENTATION,
     TOL_POSITION,
@@ -38,7 +51,7 @@ from manip.ik.result import (
 )
 from manip.model.robot import Robot
 from manip.safety import quote, require_count, require_memory
-from manip.spatial import FloatArray
+from manip.spatial import ROTATION_TOL, FloatArray
 from manip.validate import choice, integer, number, positive, real_array
 
 SOLVERS = ("fast", "casadi", "analytic")
@@ -61,21 +74,10 @@ def _prepare(robot: Robot, frame: str | None, q0: ArrayLike | None) -> tuple[int
     fid = robot.frame_id(frame)
     name = robot.model.frames[fid].name
     if q0 is None:
-        q0 = _default_start(robot)
+        q0 = default_start(robot)
     else:
         q0 = robot.check_q(q0, limits="ignore")
     return fid, name, q0
-
-
-def _default_start(robot: Robot) -> FloatArray:
-    """The middle of the joint limits (``ready`` if the robot has it), clipped into them."""
-    if "ready" in robot.configurations:
-        q = robot.configuration("ready")
-    else:
-        lower = np.where(np.isfinite(robot.lower), robot.lower, 0.0)
-        upper = np.where(np.isfinite(robot.upper), robot.upper, 0.0)
-        q = 0.5 * (lower + upper)
-    return np.clip(q, robot.lower, robot.upper)
 
 
 def _fast_options(options: dict[str, Any]) -> FastOptions:
@@ -112,7 +114,11 @@ def solve(
             :func:`manip.ik.constrained.solve_constrained`.
 
     Returns:
-        The :class:`IKResult`.
+        The :class:`IKResult`. With the fast solver on the compiled kernel, ``success`` is the
+        kernel's own check of the returned configuration (its FK is verified against
+        Pinocchio when the kernel is loaded); a call repeating the frame and options of an
+        earlier one (and a float64 target) skips the Python checks: the target is checked in C
+        with the same rules and the same message.
 
     Raises:
         InvalidInput: malformed target, start or option; unknown solver.
@@ -120,6 +126,10 @@ def solve(
             (:meth:`~manip.ik.numeric.FastOptions.check_budget`).
         FrameNotFound: unknown frame.
     """
+    if solver == "fast":  # a repeated call: one lookup, the target checked in C
+        quick = quick_solve(robot, T, frame, q0, options)
+        if quick is not None:
+            return quick
     T = check_target(T)
     choice(solver, "solver", SOLVERS)
     fid, name, q0 = _prepare(robot, frame, q0)
@@ -131,7 +141,12 @@ def solve(
     fast.check_budget(robot)
     if solver == "analytic":
         return _solve_analytic(robot, T, fid, name, q0, fast)
-    return solve_fast(robot, T, fid, q0, fast)
+    start = time.perf_counter()
+    lean = lean_solver(robot, fid, fast)
+    if lean is None:
+        return solve_fast(robot, T, fid, q0, fast)
+    remember_quick(robot, quick_key(frame, options), lean)  # every argument passed its check
+    return lean_solve(robot, lean, T, q0, start)
 
 
 def _solve_analytic(
@@ -310,10 +325,15 @@ def solve_batch(
     retries: int = 8,
     **options: Any,
 ) -> list[IKResult]:
-    """Solve many targets at once (no Python loop per iteration).
+    """Solve many targets at once (no Python loop per target or iteration).
 
-    All targets start from ``q0`` (one configuration, or one per target); those that fail are
-    retried from random starts, all together, ``retries`` times.
+    Every target starts from ``q0`` (one configuration, or one per target); one that does not
+    converge is restarted from random starts, as many as ``retries`` rounds of doubling
+    restarts would give (``2^(retries+1) − 2``). On the compiled kernel all of it is one call
+    in which each target tries the starts of one seed table in order until one converges, and
+    the kernel's check of the returned configuration (its FK verified against Pinocchio when
+    loaded) is the success flag; on the numpy backend the restarts run in rounds of ``2^r``
+    fresh starts per unsolved target and the results are checked with Pinocchio.
 
     Args:
         robot: The robot.
@@ -321,21 +341,20 @@ def solve_batch(
         frame: Frame to place.
         q0: ``(nq,)`` or ``(N, nq)`` start configurations.
         retries: Rounds of random restarts for the failed targets.
-        **options: As for the fast solver.
+        **options: As for the fast solver (``max_restarts`` and ``time_budget`` are not used).
 
     Returns:
         One :class:`IKResult` per target (``time`` is the batch's time divided by N).
 
     Raises:
-        InvalidInput: bad targets, starts, ``retries`` or options.
+        InvalidInput: bad targets (the first one named), starts, ``retries`` or options.
         ResourceLimitExceeded: one target's worst case (``2^(retries+1) − 1`` starts of
             ``max_iter + 1`` iterations) over the sample limit, the results
-            (:data:`RESULT_BYTES` + 8 (3 nq + 8) each) over the memory limit, or a round's
-            starts (:func:`check_starts`: all N first, then ``2^r`` per unsolved target in
-            retry round r) over either limit; each round is checked before it is drawn.
+            (:data:`RESULT_BYTES` + 8 (3 nq + 8) each) or the seed table (8 nq per seed)
+            over the memory limit, or the starts (:func:`check_starts`: all N first; on the
+            numpy backend ``2^r`` per unsolved target in retry round r, each round checked
+            before it is drawn) over either limit.
     """
-    from manip.ik.numeric import kernel_solve
-
     Ts = _targets(Ts)
     fid, name, _ = _prepare(robot, frame, None)
     fast = _fast_options(options)
@@ -346,16 +365,39 @@ def solve_batch(
     )
     n = Ts.shape[0]
     require_memory(n * (RESULT_BYTES + 8.0 * (3 * robot.nq + 8)), f"{n:,} IK results")
+    require_memory(8.0 * robot.nq * (worst - 1.0), f"the restart table of {retries} retry rounds")
     check_starts(robot, fid, n, fast, f"a batch of {n:,} IK targets")
     _check_each(Ts)
     if q0 is None:
-        starts = np.repeat(_default_start(robot)[None, :], n, axis=0)
+        starts = default_start(robot)
     else:
         starts = np.asarray(q0, dtype=float)
         if starts.ndim == 1:
-            starts = np.repeat(robot.check_q(starts, limits="ignore")[None, :], n, axis=0)
-        if starts.shape != (n, robot.nq) or not np.all(np.isfinite(starts)):
+            starts = robot.check_q(starts, limits="ignore")
+        elif starts.shape != (n, robot.nq) or not np.all(np.isfinite(starts)):
             raise InvalidInput(f"q0 must be ({robot.nq},) or ({n}, {robot.nq}) finite values")
+    results = solve_targets(robot, fid, Ts, starts, fast, int(worst) - 1)
+    if results is not None:
+        return results
+    if starts.ndim == 1:
+        starts = np.repeat(starts[None, :], n, axis=0)
+    return _solve_batch_rounds(robot, fid, name, Ts, starts, fast, retries)
+
+
+def _solve_batch_rounds(
+    robot: Robot,
+    fid: int,
+    name: str,
+    Ts: FloatArray,
+    starts: FloatArray,
+    fast: FastOptions,
+    retries: int,
+) -> list[IKResult]:
+    """:func:`solve_batch` on the numpy backend: rounds of grouped kernel calls, the best row
+    of each target kept, then each result checked with Pinocchio's FK."""
+    from manip.ik.numeric import kernel_solve
+
+    n = Ts.shape[0]
     begin = time.perf_counter()
     rng = np.random.default_rng(fast.seed)
     q = starts.copy()
@@ -383,14 +425,14 @@ def solve_batch(
         cost = np.where(
             ran, out.position_error + (0 if fast.position_only else out.orientation_error), np.inf
         )
+        order = np.lexsort((cost, rows))  # by target, then by cost: the best row first
+        first = order[np.r_[True, rows[order][1:] != rows[order][:-1]]]
+        at = rows[first]
+        better = ran[first] & (cost[first] < dp[at] + (0 if fast.position_only else dr[at]))
+        first, at = first[better], at[better]
+        q[at], dp[at] = out.q[first], out.position_error[first]
+        dr[at] = out.orientation_error[first]
         solved = np.zeros(n, dtype=bool)
-        for j in np.argsort(cost):  # best row per target first
-            k = rows[j]
-            if not ran[j] or cost[j] >= dp[k] + (0 if fast.position_only else dr[k]):
-                continue
-            q[k] = out.q[j]
-            dp[k] = out.position_error[j]
-            dr[k] = out.orientation_error[j]
         np.logical_or.at(solved, rows, out.converged)
         pending = pending[~solved[pending]]
     elapsed = (time.perf_counter() - begin) / max(n, 1)
@@ -484,8 +526,21 @@ def _targets(Ts: ArrayLike) -> FloatArray:
 
 
 def _check_each(Ts: FloatArray) -> None:
-    """Each target a rigid transform (:func:`check_target`, naming ``Ts[k]``)."""
-    for k in range(Ts.shape[0]):
+    """Each target a rigid transform (:func:`check_target`, naming ``Ts[k]``): the rules
+    vectorised, and the targets they flag checked one by one for the message."""
+    tol = ROTATION_TOL
+    with np.errstate(invalid="ignore", over="ignore"):
+        finite = np.isfinite(Ts).all(axis=(1, 2))
+        R = Ts[:, :3, :3]
+        off = np.abs(np.einsum("nki,nkj->nij", R, R) - np.eye(3)).max(axis=(1, 2), initial=0.0)
+        bottom = np.abs(Ts[:, 3] - (0.0, 0.0, 0.0, 1.0)).max(axis=1, initial=0.0)
+        det = (
+            R[:, 0, 0] * (R[:, 1, 1] * R[:, 2, 2] - R[:, 1, 2] * R[:, 2, 1])
+            - R[:, 0, 1] * (R[:, 1, 0] * R[:, 2, 2] - R[:, 1, 2] * R[:, 2, 0])
+            + R[:, 0, 2] * (R[:, 1, 0] * R[:, 2, 1] - R[:, 1, 1] * R[:, 2, 0])
+        )
+        good = finite & (off <= tol) & (bottom <= tol) & (det >= 0.0) & (np.abs(det - 1.0) <= tol)
+    for k in np.flatnonzero(~good):
         check_target(Ts[k], f"Ts[{k}]")
 
 

@@ -1,29 +1,45 @@
-"""The fast numeric solver: damped least squares with restarts, on the compiled batch kernel.
+"""The fast numeric solver: damped least squares with restarts, on the compiled kernel.
 
-One target is solved by the batch kernel (:func:`manip.ik.fast.dls_batch`): from the start
-configuration alone first; then from ``max_restarts`` random configurations inside the joint
-limits, the rows of one group in one call, where the first row that converges stops the others
-(the rows after it are never started, so unused restarts cost nothing); once more from fresh
-random starts when the time budget allows. Every candidate is checked with Pinocchio's FK before
-it is called a solution.
+One target is solved from the start configuration first, then from the ``max_restarts`` random
+configurations of a seed table drawn once per seed (:func:`seed_table`), in order, until one
+converges (unused restarts cost nothing); once more from fresh random starts when the time
+budget allows. With the compiled kernel, the start and the table are one C call
+(:mod:`manip.ik.fast.targets`) that checks the target, runs the starts and reports the
+converged configuration with its errors, computed from the kernel's own FK (verified against
+Pinocchio when the kernel is loaded): that check is the success flag. The settings and the
+loaded kernel are kept per (frame, settings) (:func:`lean_solver`), and :func:`quick_solve`
+serves a repeated call of :func:`manip.ik.solve` from them after one lookup. On the numpy
+backend the starts run as grouped :func:`kernel_solve` calls and every candidate is checked
+with Pinocchio's FK before it is called a solution (:func:`solve_numpy_path`).
 """
 
 from __future__ import annotations
 
 import math
+import threading
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import pinocchio as pin
 
 from manip.errors import InvalidInput
-from manip.ik.result import TOL_ORIENTATION, TOL_POSITION, IKResult, pose_errors
+from manip.ik.result import (
+    TOL_ORIENTATION,
+    TOL_POSITION,
+    IKResult,
+    check_target,
+    pose_errors,
+)
 from manip.model.context import CacheSlot
 from manip.model.robot import Robot
-from manip.safety import quote, require_count, require_memory
-from manip.spatial import FloatArray
+from manip.safety import ResourceLimits, current_limits, quote, require_count, require_memory
+from manip.spatial import ROTATION_TOL, FloatArray
 from manip.validate import fits, flag, integer, positive
+
+if TYPE_CHECKING:  # the kernel modules load when a solve needs them
+    from manip.ik.fast.targets import TargetSolver
 
 #: ``(lower, upper)`` of :func:`sampling_bounds` in ``robot.cache``.
 SAMPLING_BOUNDS: CacheSlot[tuple[FloatArray, FloatArray]] = CacheSlot("ik.sampling_bounds")
@@ -167,6 +183,270 @@ def seed_table(robot: Robot, seed: int, n: int) -> FloatArray:
     return robot.cache.get_or_build(SEED_TABLE(seed, n), build)
 
 
+@dataclass(frozen=True)
+class Lean:
+    """What the compiled one-target path keeps per (frame, settings).
+
+    Attributes:
+        solver: The compiled target solve, with the seed table of the settings.
+        options: The validated settings.
+        frame_id: The frame.
+        frame: Its name.
+        start: The default start (:func:`default_start`), read-only.
+        limits: The limits in force when the settings were checked against them
+            (:meth:`FastOptions.check_budget`); another context checks again.
+    """
+
+    solver: TargetSolver
+    options: FastOptions
+    frame_id: int
+    frame: str
+    start: FloatArray
+    limits: ResourceLimits
+
+
+#: The :class:`Lean` of each ``(frame_id, options, seeds)``, or ``None`` when the compiled
+#: kernel is not used (numpy backend, no compiler, a joint it does not trace): one table per
+#: robot, under one key of ``robot.cache``.
+LEAN: CacheSlot[dict[Any, Lean | None]] = CacheSlot("ik.lean")
+_LEAN_TABLE = LEAN()
+
+#: The :class:`Lean` entries by the raw arguments of :func:`manip.ik.solve` (:func:`quick_key`:
+#: the frame as given, the options with their types), filled once those arguments passed every
+#: check: one table per robot, under one key.
+QUICK: CacheSlot[dict[Any, Lean]] = CacheSlot("ik.quick")
+_QUICK_TABLE = QUICK()
+
+#: Entries each of those tables keeps (a caller sweeping a setting over many values would grow
+#: them without end): past it, a table is emptied and fills again.
+TABLE_ENTRIES = 64
+
+_BUILDING = threading.Lock()
+
+
+def default_start(robot: Robot) -> FloatArray:
+    """The middle of the joint limits (``ready`` if the robot has it), clipped into them; the
+    coordinates of joints with ``nq != nv`` (the ``(cos θ, sin θ)`` pairs of continuous and
+    planar joints) at Pinocchio's neutral configuration (the middle of their ±1 bounds would be
+    the pair ``(0, 0)``, which names no angle)."""
+    if "ready" in robot.configurations:
+        q = robot.configuration("ready")
+    else:
+        lower = np.where(np.isfinite(robot.lower), robot.lower, 0.0)
+        upper = np.where(np.isfinite(robot.upper), robot.upper, 0.0)
+        q = 0.5 * (lower + upper)
+        neutral = pin.neutral(robot.model)
+        for joint in list(robot.model.joints)[1:]:
+            if joint.nq != joint.nv:
+                k = slice(joint.idx_q, joint.idx_q + joint.nq)
+                q[k] = neutral[k]
+    return np.clip(q, robot.lower, robot.upper)
+
+
+def lean_solver(
+    robot: Robot, frame_id: int, options: FastOptions, seeds: int | None = None
+) -> Lean | None:
+    """The compiled path of a frame and settings (cached), or ``None`` when it is not used.
+
+    Args:
+        robot: The robot.
+        frame_id: The frame.
+        options: The settings, checked against the limits in force by the caller.
+        seeds: Restart seeds per target (:func:`seed_table` of ``options.seed``); default
+            ``options.max_restarts``.
+    """
+    nseeds = options.max_restarts if seeds is None else seeds
+
+    def build() -> Lean | None:
+        from manip.ik.fast.targets import target_solver
+
+        seeds = seed_table(robot, options.seed, nseeds)
+        solver = target_solver(
+            robot.model, frame_id, cache=robot.cache, lower=robot.lower, upper=robot.upper,
+            seeds=seeds, position_only=options.position_only, max_iter=options.max_iter,
+            tol_position=options.tol_position, tol_orientation=options.tol_orientation,
+            backend=options.backend,
+        )
+        if solver is None:
+            return None
+        start = default_start(robot)
+        start.flags.writeable = False
+        frame = robot.model.frames[frame_id].name
+        return Lean(solver, options, frame_id, frame, start, current_limits())
+
+    table = robot.cache.get_or_build(_LEAN_TABLE, dict)
+    key = (frame_id, options, nseeds)
+    try:
+        return table[key]
+    except KeyError:
+        pass
+    with _BUILDING:  # one build (and one compilation) at a time
+        if key not in table:
+            made = build()
+            if len(table) >= TABLE_ENTRIES:
+                table.clear()
+            table[key] = made
+        return table[key]
+
+
+def quick_key(frame: Any, options: dict[str, Any]) -> Any:
+    """The :data:`QUICK` table's key of a call's raw arguments, or ``None`` when they cannot be
+    one (an unhashable option value). Types are part of the key: ``max_iter=True`` equals
+    ``max_iter=1`` but is refused."""
+    if not options:
+        return (frame,)
+    key = (frame, *options.items(), *map(type, options.values()))
+    try:
+        hash(key)
+    except TypeError:
+        return None
+    return key
+
+
+def quick_solve(
+    robot: Robot, T: Any, frame: Any, q0: Any, options: dict[str, Any]
+) -> IKResult | None:
+    """:func:`manip.ik.solve` with the fast solver when these arguments (frame, settings) were
+    seen and checked before in the same limits, the target is a float64 4×4 array and ``q0``
+    is ``None`` or a float64 ``(nq,)`` array: the target is checked in C (the rules of
+    :func:`~manip.ik.result.check_target`, whose message is raised when it fails) and solved in
+    one call. ``None`` when these conditions do not hold (the caller takes the checked path).
+    """
+    start = time.perf_counter()
+    table = robot.cache.get(_QUICK_TABLE)
+    if table is None:
+        return None
+    try:
+        lean = table.get(
+            (frame, *options.items(), *map(type, options.values())) if options else (frame,)
+        )
+    except TypeError:  # an unhashable option value
+        return None
+    if lean is None or lean.limits is not current_limits():
+        return None
+    if not (type(T) is np.ndarray and T.dtype == np.float64 and T.shape == (4, 4)):
+        return None
+    if q0 is None:
+        q0 = lean.start
+    elif not (type(q0) is np.ndarray and q0.dtype == np.float64 and q0.shape == lean.start.shape):
+        return None
+    return lean_solve(robot, lean, T, q0, start)
+
+
+def remember_quick(robot: Robot, key: Any, lean: Lean | None) -> None:
+    """Keep ``lean`` under the :data:`QUICK` key of arguments that passed every check in the
+    limits in force now (nothing when either is ``None``)."""
+    if key is None or lean is None:
+        return
+    limits = current_limits()
+    table = robot.cache.get_or_build(_QUICK_TABLE, dict)
+    if len(table) >= TABLE_ENTRIES and key not in table:
+        table.clear()
+    table[key] = lean if lean.limits is limits else replace(lean, limits=limits)
+
+
+def solve_targets(
+    robot: Robot,
+    frame_id: int,
+    Ts: FloatArray,
+    starts: FloatArray,
+    options: FastOptions,
+    seeds: int,
+) -> list[IKResult] | None:
+    """Many checked targets on the compiled path (:func:`manip.ik.solve_batch`): each from its
+    start, then from the ``seeds`` starts of :func:`seed_table` in order until one converges,
+    all in one call; the kernel's errors are the verification. ``None`` when the compiled
+    kernel is not used.
+
+    Args:
+        robot: The robot.
+        frame_id: The frame.
+        Ts: Targets ``(N, 4, 4)``, checked (:func:`~manip.ik.result.check_target` rules).
+        starts: ``(nq,)`` for all targets or ``(N, nq)``, finite.
+        options: The settings, checked against the limits in force.
+        seeds: Restart seeds per target.
+
+    Raises:
+        InvalidInput: a target the kernel refuses (the checked path's message).
+    """
+    begin = time.perf_counter()
+    lean = lean_solver(robot, frame_id, options, seeds)
+    if lean is None:
+        return None
+    out = lean.solver.many(Ts, starts)
+    if isinstance(out, int):
+        i = out // 8
+        raise _problem(robot, out, Ts[i], starts if starts.ndim == 1 else starts[i], f"Ts[{i}]")
+    n = Ts.shape[0]
+    elapsed = (time.perf_counter() - begin) / max(n, 1)
+    ok = out.converged.tolist()
+    dr = [0.0] * n if options.position_only else out.orientation_error.tolist()
+    restarts = out.restarts.tolist()
+    frame = lean.frame
+    return [
+        IKResult(
+            q, s, p, r, i, k, elapsed, "fast",
+            "converged" if s else f"not reached after {k} restarts", frame,
+        )
+        for q, s, p, r, i, k in zip(
+            out.q, ok, out.position_error.tolist(), dr, out.iterations.tolist(), restarts
+        )
+    ]
+
+
+def lean_solve(robot: Robot, lean: Lean, T: FloatArray, q0: FloatArray, start: float) -> IKResult:
+    """One target on the compiled path: the start, then the seed table, in one call; when
+    that fails and the time budget allows, once more from fresh random starts.
+
+    Raises:
+        InvalidInput: the target is not a finite rigid transform (the message of
+            :func:`~manip.ik.result.check_target`), or the start is not finite.
+    """
+    options = lean.options
+    code, q, st = lean.solver.one(T, q0)
+    if code >= 0:
+        raise _problem(robot, code, T, q0)
+    converged = lean.solver.CONVERGED
+    if st[3] == converged:
+        return IKResult(
+            q, True, st[0], 0.0 if options.position_only else st[1], int(st[2]), int(st[4]),
+            time.perf_counter() - start, "fast", "converged", lean.frame,
+        )
+    iterations, restarts = int(st[2]), int(st[4])
+    if options.max_restarts and time.perf_counter() - start < options.time_budget:
+        fresh = random_starts(robot, np.random.default_rng(options.seed + 1), options.max_restarts)
+        code, q2, st2 = lean.solver.with_seeds(fresh[1:]).one(T, fresh[0])
+        iterations += int(st2[2])
+        restarts += 1 + int(st2[4])
+        cost = st[0] + (0.0 if options.position_only else st[1])
+        if st2[3] == converged or st2[0] + (0.0 if options.position_only else st2[1]) < cost:
+            q, st = q2, st2
+    success = st[3] == converged
+    dp, dr = st[0], 0.0 if options.position_only else st[1]
+    reason = "converged" if success else (
+        f"not reached from {restarts + 1} starts; closest: position error {dp:.3g} m"
+        + ("" if options.position_only else f", orientation error {dr:.3g} rad")
+    )
+    return IKResult(
+        q, bool(success), dp, dr, iterations, restarts, time.perf_counter() - start, "fast",
+        reason, lean.frame,
+    )
+
+
+def _problem(
+    robot: Robot, code: int, T: FloatArray, q0: FloatArray, name: str = "T"
+) -> InvalidInput:
+    """The error of a problem code of the compiled call: the checked path's message."""
+    problem = code % 8
+    if problem in (1, 2):
+        check_target(T, name)  # raises the message of the checked path
+        return InvalidInput(f"target pose: {name} is not a rigid transform (to {ROTATION_TOL:g})")
+    if problem == 3:
+        robot.check_q(q0, limits="ignore")
+        return InvalidInput("q0 must be finite")
+    return InvalidInput("q0 has a (cos θ, sin θ) pair equal to (0, 0)")
+
+
 def solve_fast(
     robot: Robot,
     T: FloatArray,
@@ -176,12 +456,30 @@ def solve_fast(
 ) -> IKResult:
     """Solve one target (see the module docstring).
 
-    The start configuration is tried alone first (it converges for most everyday targets); then
-    the ``max_restarts`` starts of :func:`seed_table` in one grouped call; when the time budget
-    allows, once more from fresh random starts. The public entry points have checked the
-    options against the limits in force (:meth:`FastOptions.check_budget`).
+    The start configuration is tried first (it converges for most everyday targets); then
+    the ``max_restarts`` starts of :func:`seed_table`, in order, until one converges; when the
+    time budget allows, once more from fresh random starts. With the compiled kernel that is
+    one call (:func:`lean_solve`); on the numpy backend, grouped :func:`kernel_solve` calls
+    checked with Pinocchio (:func:`solve_numpy_path`). The public entry points have checked
+    the options against the limits in force (:meth:`FastOptions.check_budget`).
     """
     start = time.perf_counter()
+    lean = lean_solver(robot, frame_id, options)
+    if lean is not None:
+        return lean_solve(robot, lean, np.asarray(T, dtype=np.float64), q0, start)
+    return solve_numpy_path(robot, T, frame_id, q0, options, start)
+
+
+def solve_numpy_path(
+    robot: Robot,
+    T: FloatArray,
+    frame_id: int,
+    q0: FloatArray,
+    options: FastOptions,
+    start: float,
+) -> IKResult:
+    """:func:`solve_fast` on the numpy backend: grouped :func:`kernel_solve` calls, the best
+    rows of each checked with Pinocchio's FK before they are called a solution."""
     frame = robot.model.frames[frame_id].name
     best_q, best_errors = np.asarray(q0, dtype=float).copy(), (math.inf, math.inf)
     best_cost = math.inf

@@ -27,8 +27,10 @@ class IKResult:
     Attributes:
         q: The configuration (length ``nq``): the solution when ``success``, otherwise the
             closest configuration found (smallest residual).
-        success: Whether ``q`` meets both tolerances, checked by Pinocchio's FK (never the
-            solver's own opinion).
+        success: Whether ``q`` meets both tolerances and the joint limits, measured at the
+            returned ``q`` by Pinocchio's FK or, for the fast solver on the compiled kernel,
+            by the kernel's traced FK (straight-line pose code verified against Pinocchio when
+            the kernel is loaded); the tests re-check every such success with Pinocchio.
         position_error: ``‖p(q) − p_target‖`` [m].
         orientation_error: Angle of ``R_targetᵀ R(q)`` [rad] (``0`` is reported, not used,
             for position-only targets).

@@ -18,9 +18,10 @@ The iteration (identical in both backends and in the test suite's Pinocchio refe
   axis from the symmetric part (largest diagonal entry first, sign from ``v``), so it is exact
   from 0 to π (:func:`log3_batch`). ``atan2`` rather than ``acos`` of the trace: ``acos`` loses
   half the digits below ≈ 1e-4 rad, which matters with 1e-6 rad tolerances.
-* Step: ``Jw = diag(w) J``, solve ``(Jw Jwᵀ + λ² I) y = diag(w) e`` by an ``m × m`` Cholesky
-  factorisation, ``Δq = Jwᵀ y``. Clamping loop: a joint whose limited coordinate would leave
-  ``[lower, upper]`` is moved exactly onto the limit, its column removed (``Jw Jwᵀ`` downdated,
+* Step: ``Jw = diag(w) J``, solve ``(Jw Jwᵀ + λ² I) y = diag(w) e`` by an ``m × m``
+  ``L D Lᵀ`` factorisation (no square roots), ``Δq = Jwᵀ y``. Clamping loop: a joint whose
+  limited coordinate would leave ``[lower, upper]`` is moved exactly onto the limit, its
+  column removed (``Jw Jwᵀ`` downdated,
   the right-hand side reduced by its motion) and the step re-solved for the other joints,
   until no free joint crosses a limit (measured on the Panda, 30 trials from random seeds:
   47 % of seeds converge, against 28 % when ``q + Δq`` is only clipped).
@@ -41,24 +42,32 @@ The iteration (identical in both backends and in the test suite's Pinocchio refe
 
 Backends. ``"compiled"``: the C source (:mod:`~manip.ik.fast.c_source`: pose + Jacobian from
 :func:`manip.codegen.c_emit.c_point_statements`, log3, the clamped LM step with fixed-size
-Cholesky, integration, row checks) is built by :mod:`manip.codegen.toolchain` with the system C
-compiler (``$CC`` or ``cc``/``gcc``/``clang``; flag sets :data:`C_FLAGS`), cached in
-``$MANIP_CACHE_DIR/ik_kernel`` under a hash of the source, the compiler, the flags and the
-processor, loaded once per process, and verified before first use (:mod:`~manip.ik.fast.build`:
-pose and Jacobian against Pinocchio, log3 near 0 and π against :func:`log3_batch`, a few LM rows
-against the numpy backend: same decisions, q to 1e-9). ``"numpy"``
-(:mod:`~manip.ik.fast.numpy_backend`): the same iteration, one vectorised step per iteration over
-the active rows, with poses and Jacobians from
+``L D Lᵀ``, integration, row checks, the whole-target entry) is built by
+:mod:`manip.codegen.toolchain` with the system C compiler (``$CC`` or ``cc``/``gcc``/``clang``;
+flag sets :data:`C_FLAGS`), cached in ``$MANIP_CACHE_DIR/ik_kernel`` under a hash of the
+source, the compiler, the flags and the processor, loaded once per process, and verified before
+first use (:mod:`~manip.ik.fast.build`: pose and Jacobian against Pinocchio, log3 near 0 and π
+against :func:`log3_batch`, a few LM rows against the numpy backend: same decisions, q to 1e-9;
+the whole-target entry against the row entry). ``"numpy"``
+(:mod:`~manip.ik.fast.numpy_backend`): the same iteration, one vectorised step per iteration
+over the active rows, with poses and Jacobians from
 :func:`manip.kinematics.batch.jacobian_batch` (compiled when available, else its numpy program).
 ``"auto"``: compiled when it builds, else numpy, silently. Frames behind a joint type other than
 those above (spherical, free-flyer, …) are refused with :class:`~manip.errors.InvalidInput`. Rows
 that do not converge near a limit or a singularity amplify rounding by ≈ 1/λ², so the backends can
 end such rows at slightly different ``q``; converged rows agree to ≈ 1e-13.
 
+Whole targets (:mod:`~manip.ik.fast.targets`): each target from its start, then from a table
+of restart seeds in order until one converges inside the limits, in one call; the target is
+checked in C with :func:`manip.spatial.check_transform`'s rules, and the errors the kernel
+reports for the returned configuration (from its verified FK) are the success check of
+:func:`manip.ik.solve` and :func:`manip.ik.solve_batch`.
+
 Modules: :mod:`~manip.ik.fast.plan` (what is known of a model and frame),
 :mod:`~manip.ik.fast.options` (parameters and row checks), :mod:`~manip.ik.fast.log3`,
 :mod:`~manip.ik.fast.numpy_backend`, :mod:`~manip.ik.fast.c_source`, :mod:`~manip.ik.fast.build`,
-:mod:`~manip.ik.fast.result` and :mod:`~manip.ik.fast.solver` (:func:`dls_batch`). Measurements
+:mod:`~manip.ik.fast.result`, :mod:`~manip.ik.fast.solver` (:func:`dls_batch`) and
+:mod:`~manip.ik.fast.targets` (:class:`TargetSolver`). Measurements
 are in ``benchmarks/README.md``.
 """
 
@@ -76,6 +85,7 @@ from manip.ik.fast.result import (
     DLSBatchResult,
 )
 from manip.ik.fast.solver import BACKENDS, batch_bytes, compiled_available, dls_batch, row_bytes
+from manip.ik.fast.targets import TargetSolver, TargetsResult, target_solver
 
 __all__ = [
     "BACKENDS",
@@ -98,4 +108,7 @@ __all__ = [
     "log3_batch",
     "cache_dir",
     "RIGID_TOLERANCE",
+    "TargetSolver",
+    "TargetsResult",
+    "target_solver",
 ]

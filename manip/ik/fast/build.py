@@ -20,7 +20,7 @@ import pinocchio as pin
 
 from manip.codegen import toolchain
 from manip.codegen.reference import disagreement, jacobian_loop
-from manip.ik.fast.c_source import ABI, ABI_SYMBOL, c_source
+from manip.ik.fast.c_source import ABI, ABI_SYMBOL, TARGET_STATS, c_source
 from manip.ik.fast.log3 import log3_batch
 from manip.ik.fast.numpy_backend import solve_numpy
 from manip.ik.fast.options import (
@@ -68,13 +68,20 @@ _P = ctypes.c_void_p
 
 
 class Library:
-    """A loaded kernel library and its three entry points (``dls``, ``fkj``, ``log3``)."""
+    """A loaded kernel library and its entry points (``dls``, ``targets``, ``fkj``, ``log3``).
+
+    ``targets`` is a function object of its own without ``argtypes``: its callers
+    (:class:`~manip.ik.fast.targets.TargetSolver`) pass ready ctypes objects, which saves the
+    per-argument conversion on the one-target path.
+    """
 
     def __init__(self, lib: ctypes.CDLL, path: Path) -> None:
         self.lib, self.path = lib, path
         self.dls = lib.manip_dls
         self.dls.argtypes = [_P, _P, _P, _P, _P, _P, ctypes.c_ssize_t, ctypes.c_int]
         self.dls.restype = ctypes.c_ssize_t
+        self.targets = lib["manip_dls_targets"]
+        self.targets.restype = ctypes.c_ssize_t
         self.fkj = lib.manip_dls_fkj
         self.fkj.argtypes = [_P, _P, _P, ctypes.c_ssize_t]
         self.fkj.restype = None
@@ -132,13 +139,17 @@ def compile_library(
 
 
 def verify_library(library: Library, model: pin.Model, frame_id: int, plan: Plan) -> str:
-    """Check a freshly loaded library: pose + Jacobian against Pinocchio, log3 against
-    :func:`log3_batch` (including angles near 0 and π), and a few LM rows against the numpy
-    backend (same path: equal iterations and status, q to 1e-9). ``""`` when all agree."""
+    """Check a freshly loaded library: pose + Jacobian against Pinocchio (at angles of every
+    size, for the kernel's own sin and cos), log3 against
+    :func:`log3_batch` (including angles near 0 and π), a few LM rows against the numpy
+    backend (same path: equal iterations and status, q to 1e-9), and the target entry against
+    the row entry on the same rows (equal numbers). ``""`` when all agree."""
     rng = np.random.default_rng(20261)
-    Q = rng.normal(size=(5, model.nq))
-    T, J = np.empty((5, 4, 4)), np.empty((5, 6, max(model.nv, 1)))
-    library.fkj(Q.ctypes.data, T.ctypes.data, J.ctypes.data, 5)
+    # angles of every size: the kernel's own sin/cos reduce by π/2 up to 1e5 rad
+    Q = np.vstack([rng.normal(size=(5, model.nq)), rng.uniform(-3e3, 3e3, (3, model.nq))])
+    count = Q.shape[0]
+    T, J = np.empty((count, 4, 4)), np.empty((count, 6, max(model.nv, 1)))
+    library.fkj(Q.ctypes.data, T.ctypes.data, J.ctypes.data, count)
     T_ref, J_ref = jacobian_loop(model, model.createData(), frame_id, Q)
     problem = disagreement(T, T_ref) or disagreement(J[:, :, : model.nv], J_ref)
     if problem:
@@ -183,6 +194,19 @@ def verify_library(library: Library, model: pin.Model, frame_id: int, plan: Plan
             return f"LM iteration ({'position' if m == 3 else 'pose'}) disagrees with numpy"
         if not np.allclose(stats[:, :2], np.stack([pos, ang], axis=1), rtol=0, atol=1e-9):
             return "final errors disagree with numpy"
+        # The target entry without seeds runs the same rows: the same numbers, exactly.
+        Qt, st = np.empty((n, model.nq)), np.empty((n, TARGET_STATS))
+        none = np.zeros((1, model.nq))
+        code = library.targets(
+            _P(Tt.ctypes.data), _P(Q0.ctypes.data), ctypes.c_ssize_t(model.nq),
+            _P(none.ctypes.data), ctypes.c_ssize_t(0), _P(opt.packed().ctypes.data),
+            ctypes.c_int(int(m == 3)), _P(Qt.ctypes.data), _P(st.ctypes.data),
+            ctypes.c_ssize_t(n),
+        )
+        if code != -1 or not (
+            np.array_equal(Qt, Qc) and np.array_equal(st[:, :4], stats) and not st[:, 4:].any()
+        ):
+            return "the target entry disagrees with the row entry"
     return ""
 
 

@@ -1,10 +1,12 @@
 """The C source of the compiled batch DLS kernel: the traced pose + Jacobian as straight-line
 code (:func:`manip.codegen.c_emit.c_point_statements`), log3, the clamped Levenberg–Marquardt
-step with a fixed-size Cholesky solve, the integration of the frame's joints and the row checks:
+step with a fixed-size LDLᵀ solve, the integration of the frame's joints and the row checks:
 the iteration of :mod:`manip.ik.fast.numpy_backend`, row by row.
 
-Entry points of the library: ``manip_dls`` (N rows), ``manip_dls_fkj`` and ``manip_dls_log3``
-(for verification) and ``manip_dls_abi`` (:data:`ABI`).
+Entry points of the library: ``manip_dls`` (N rows), ``manip_dls_targets`` (N targets, each
+from its start and then from a table of restart seeds until one converges: the one-target path
+of :func:`manip.ik.solve` and the batch path of :func:`manip.ik.solve_batch`), ``manip_dls_fkj``
+and ``manip_dls_log3`` (for verification) and ``manip_dls_abi`` (:data:`ABI`).
 """
 
 from __future__ import annotations
@@ -16,13 +18,19 @@ from manip.ik.fast.log3 import LOG3_SYMMETRIC_BELOW
 from manip.ik.fast.options import RIGID_TOLERANCE
 from manip.ik.fast.plan import Plan, limited_velocities
 from manip.ik.fast.result import CONVERGED, GROUP_SOLVED, MAX_ITER, STALLED
+from manip.spatial import ROTATION_TOL
 
-__all__ = ["ABI", "ABI_SYMBOL", "c_source"]
+__all__ = ["ABI", "ABI_SYMBOL", "TARGET_STATS", "c_source"]
 
 #: Bumped whenever the generated C or its calling convention changes.
-ABI = 5
+ABI = 7
 #: The library function ``int f(void)`` that returns :data:`ABI`.
 ABI_SYMBOL = "manip_dls_abi"
+#: Statistics per target of ``manip_dls_targets``: position error [m], orientation angle [rad]
+#: (both from the kernel's FK at the returned q), iterations (summed over the starts run),
+#: status (of the converged start, else of the best one), restarts (seeds started) and the
+#: start that gave q (0: the target's own start, k: seed k − 1).
+TARGET_STATS = 6
 
 _C_TEMPLATE = Template(
     r"""/* manip.ik.fast generated code (ABI $abi); $structure */
@@ -42,6 +50,33 @@ static const int manip_vq[NV] = {$vq};
 /* First coordinate of each (cos, sin) pair (continuous and planar joints). */
 #define NPAIRS $npairs
 static const int manip_pairs[NPAIRS + 1] = {$pairs};
+
+/* sin and cos of one angle for the pose: Cody-Waite reduction by pi/2 (fdlibm's 33-bit split
+ * of pi/2, exact products for |n| < 2^20; n rounded by adding 1.5 * 2^52) and fdlibm's
+ * kernels on [-pi/4, pi/4], within 1.2e-16 of libm's; libm itself from |x| = 1e5 on (and for
+ * NaN). Inline, so that the sin and cos of one angle share the work. */
+static inline void manip_sincos(double x, double *restrict s, double *restrict c)
+{
+    if (!(fabs(x) < 1e5)) { *s = sin(x); *c = cos(x); return; }
+    const double fn = (x * 6.36619772367581382433e-01 + 6755399441055744.0) - 6755399441055744.0;
+    const double r = (x - fn * 1.57079632673412561417e+00) - fn * 6.07710050650619224932e-11;
+    const double z = r * r;
+    const double ps = r + (z * r) * (-1.66666666666666324348e-01
+        + z * (8.33333333332248946124e-03 + z * (-1.98412698298579493134e-04
+        + z * (2.75573137070700676789e-06 + z * (-2.50507602534068634195e-08
+        + z * 1.58969099521155010221e-10)))));
+    const double hz = 0.5 * z, w = 1.0 - hz;
+    const double pc = w + (((1.0 - w) - hz) + z * z * (4.16666666666666019037e-02
+        + z * (-1.38888888888741095749e-03 + z * (2.48015872894767294178e-05
+        + z * (-2.75573143513906633035e-07 + z * (2.08757232129817482790e-09
+        + z * -1.13596475577881948265e-11))))));
+    const long n = (long)fn & 3;
+    *s = n == 0 ? ps : n == 1 ? pc : n == 2 ? -ps : -pc;
+    *c = n == 0 ? pc : n == 1 ? -ps : n == 2 ? -pc : ps;
+}
+
+static inline double manip_sin(double x) { double s, c; manip_sincos(x, &s, &c); return s; }
+static inline double manip_cos(double x) { double s, c; manip_sincos(x, &s, &c); return c; }
 
 /* Pose (row-major 4x4) and LOCAL_WORLD_ALIGNED Jacobian (row-major 6 x NV) at q. */
 static inline void manip_fkj(const double *restrict q, double *restrict T, double *restrict J)
@@ -172,6 +207,101 @@ ptrdiff_t manip_dls(const double *restrict Tt, double *restrict Q, const double 
     return -1;
 }
 
+/* The target checks of manip.spatial.check_transform: finite (1); last row 0 0 0 1,
+ * max |R^T R - I| and |det R - 1| within ROTATION_TOL, det R >= 0 (2). 0 when fine. */
+static int manip_check_transform(const double *restrict t)
+{
+    for (int k = 0; k < 16; ++k)
+        if (!isfinite(t[k])) return 1;
+    if (!(fabs(t[12]) <= $rotation_tol && fabs(t[13]) <= $rotation_tol
+          && fabs(t[14]) <= $rotation_tol && fabs(t[15] - 1.0) <= $rotation_tol)) return 2;
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) {
+            const double g = t[r] * t[c] + t[4 + r] * t[4 + c] + t[8 + r] * t[8 + c]
+                             - (r == c ? 1.0 : 0.0);
+            if (!(fabs(g) <= $rotation_tol)) return 2;
+        }
+    const double det = t[0] * (t[5] * t[10] - t[6] * t[9]) - t[1] * (t[4] * t[10] - t[6] * t[8])
+                       + t[2] * (t[4] * t[9] - t[5] * t[8]);
+    return det >= 0.0 && fabs(det - 1.0) <= $rotation_tol ? 0 : 2;
+}
+
+/* Clip q to [lo, hi] and normalise its (cos, sin) pairs: 0, 3 (not finite) or 4 (a zero pair). */
+static int manip_project(double *restrict q, const double *restrict lo, const double *restrict hi)
+{
+    for (int k = 0; k < NQ; ++k) {
+        if (!isfinite(q[k])) return 3;
+        const double y = q[k] > lo[k] ? q[k] : lo[k];
+        q[k] = y < hi[k] ? y : hi[k];
+    }
+    for (int p = 0; p < NPAIRS; ++p) {
+        const int i = manip_pairs[p];
+        const double r = hypot(q[i], q[i + 1]);
+        if (!(r > 0.0)) return 4;
+        q[i] /= r;
+        q[i + 1] /= r;
+    }
+    return 0;
+}
+
+/* N targets Tt (N x 16), each from its start (Q0 + i * q0_step: q0_step 0 shares one start)
+ * and then, until a start converges inside the limits, from seeds[0], seeds[1], ... (nseeds
+ * rows of NQ). Q (N x NQ) receives the converged configuration, else the best one (smallest
+ * position + orientation error, position only with position_only); st (N x 6) the statistics
+ * of TARGET_STATS. Every target and start is checked first: returns -1, or 8 * i + problem
+ * for the first bad target i (1, 2: the target; 3, 4: its start), nothing solved then. */
+ptrdiff_t manip_dls_targets(const double *restrict Tt, const double *restrict Q0,
+                            ptrdiff_t q0_step, const double *restrict seeds, ptrdiff_t nseeds,
+                            const double *restrict P, int position_only, double *restrict Q,
+                            double *restrict st, ptrdiff_t n)
+{
+    const double *lo = P, *hi = P + NQ;
+    for (ptrdiff_t i = 0; i < n; ++i) {
+        int problem = manip_check_transform(Tt + 16 * i);
+        if (!problem) {
+            double *q = Q + i * NQ;
+            const double *q0 = Q0 + i * q0_step;
+            for (int k = 0; k < NQ; ++k) q[k] = q0[k];
+            problem = manip_project(q, lo, hi);
+        }
+        if (problem) return 8 * i + problem;
+    }
+    for (ptrdiff_t i = 0; i < n; ++i) {
+        const double *t = Tt + 16 * i;
+        double *q = Q + i * NQ, *out = st + $target_stats * i;
+        double work[NQ], s[4], best_cost = INFINITY, iterations = 0.0;
+        double best[4] = {NAN, NAN, 0.0, $max_iter_status}, best_row = 0.0;
+        ptrdiff_t r = 0;
+        for (; r <= nseeds; ++r) {
+            const double *from = r ? seeds + (r - 1) * NQ : q;
+            for (int k = 0; k < NQ; ++k) work[k] = from[k];
+            if (r && manip_project(work, lo, hi)) continue;  /* an unusable seed: skipped */
+            if (position_only) manip_row3(t, work, P, s);
+            else manip_row6(t, work, P, s);
+            iterations += s[2];
+            int converged = s[3] == $converged;
+            for (int k = 0; k < NQ && converged; ++k)  /* inside the limits, as returned */
+                if (!(work[k] >= lo[k] && work[k] <= hi[k])) converged = 0;
+            if (!converged && s[3] == $converged) s[3] = $stalled;
+            const double cost = s[0] + (position_only ? 0.0 : s[1]);
+            if (converged || cost < best_cost) {
+                best_cost = cost;
+                for (int k = 0; k < 4; ++k) best[k] = s[k];
+                best_row = (double)r;
+                for (int k = 0; k < NQ; ++k) q[k] = work[k];
+            }
+            if (converged) break;
+        }
+        out[0] = best[0];
+        out[1] = best[1];
+        out[2] = iterations;
+        out[3] = best[3];
+        out[4] = (double)(r < nseeds ? r : nseeds);
+        out[5] = best_row;
+    }
+    return -1;
+}
+
 /* Pose and Jacobian at N configurations (for verification). */
 void manip_dls_fkj(const double *restrict Q, double *restrict T, double *restrict J,
                    ptrdiff_t n)
@@ -190,34 +320,7 @@ void manip_dls_log3(const double *restrict R, double *restrict w, double *restri
 
 
 _C_ROW = Template(
-    r"""/* Cholesky solve of the $m x $m SPD system A x = b in place (b becomes x; A holds L and
- * its inverse diagonal); 0 if a pivot is not positive. */
-static inline int manip_chol_solve$m(double *restrict A, double *restrict b)
-{
-    double inv[$m];
-    for (int j = 0; j < $m; ++j) {
-        double d = A[6 * j + j];
-        for (int k = 0; k < j; ++k) d -= A[6 * j + k] * A[6 * j + k];
-        if (!(d > 0.0)) return 0;
-        inv[j] = 1.0 / sqrt(d);
-        for (int i = j + 1; i < $m; ++i) {
-            double s = A[6 * i + j];
-            for (int k = 0; k < j; ++k) s -= A[6 * i + k] * A[6 * j + k];
-            A[6 * i + j] = s * inv[j];
-        }
-    }
-    for (int i = 0; i < $m; ++i) {
-        double s = b[i];
-        for (int k = 0; k < i; ++k) s -= A[6 * i + k] * b[k];
-        b[i] = s * inv[i];
-    }
-    for (int i = $m - 1; i >= 0; --i) {
-        double s = b[i];
-        for (int k = i + 1; k < $m; ++k) s -= A[6 * k + i] * b[k];
-        b[i] = s * inv[i];
-    }
-    return 1;
-}
+    r"""$ldl
 
 /* One row, $m task equations: Levenberg-Marquardt from q (in/out). P: lo[NQ], hi[NQ], w[6],
  * max_iter, tol_p, tol_o, lambda0, scale, lambda_min, lambda_max. st: position error, angle,
@@ -229,7 +332,9 @@ static void manip_row$m(const double *restrict Tt, double *restrict q,
     const double max_iter = P[2 * NQ + 6], tol_p = P[2 * NQ + 7], tol_o = P[2 * NQ + 8];
     const double scale = P[2 * NQ + 10], lam_min = P[2 * NQ + 11], lam_max = P[2 * NQ + 12];
     double lam = P[2 * NQ + 9];
-    double T[16], J[6 * NV], e[6], Tn[16], Jn[6 * NV], en[6], qn[NQ];
+    /* The current point and the trial, swapped (not copied) when a trial is accepted. */
+    double Ta[16], Ja[6 * NV], ea[6], Tb[16], Jb[6 * NV], eb[6], qn[NQ];
+    double *T = Ta, *J = Ja, *e = ea, *Tn = Tb, *Jn = Jb, *en = eb;
     manip_fkj(q, T, J);
     double theta = manip_error(Tt, T, e, $m);
     double f = 0.0;
@@ -263,7 +368,7 @@ static void manip_row$m(const double *restrict Tt, double *restrict q,
                 A[6 * r + r] = G[6 * r + r] + lam2;
                 y[r] = b[r];
             }
-            if (!manip_chol_solve$m(A, y)) { ok = 0; break; }
+            if (!manip_ldl_solve$m(A, y)) { ok = 0; break; }
             for (int c = 0; c < NV; ++c) {
                 if (fixed[c]) continue;
                 double s = 0.0;
@@ -296,10 +401,11 @@ static void manip_row$m(const double *restrict Tt, double *restrict q,
         double fn = 0.0;
         for (int r = 0; r < $m; ++r) fn += (wt[r] * en[r]) * (wt[r] * en[r]);
         if (fn < f) {
+            double *x;
             for (int k = 0; k < NQ; ++k) q[k] = qn[k];
-            for (int k = 0; k < 12; ++k) T[k] = Tn[k];
-            for (int k = 0; k < 6 * NV; ++k) J[k] = Jn[k];
-            for (int r = 0; r < $m; ++r) e[r] = en[r];
+            x = T; T = Tn; Tn = x;
+            x = J; J = Jn; Jn = x;
+            x = e; e = en; en = x;
             theta = thetan;
             f = fn;
             lam /= scale;
@@ -354,11 +460,50 @@ def _c_integrate(plan: Plan) -> list[str]:
     return lines or ["    (void)dq; (void)lo; (void)hi;"]
 
 
+def _own_sincos(line: str) -> str:
+    """A statement of the traced pose with ``sin``/``cos`` of an angle as ``manip_sin`` /
+    ``manip_cos`` (the statements are ``const double t<k> = sin(t<j>);``)."""
+    return line.replace("= sin(t", "= manip_sin(t").replace("= cos(t", "= manip_cos(t")
+
+
+def _c_ldl_solve(m: int) -> str:
+    """C of ``manip_ldl_solve<m>``: solve the ``m × m`` SPD system ``A x = b`` in place by
+    ``A = L D Lᵀ`` (``b`` becomes ``x``, A's strict lower triangle ``L``; row stride 6), no
+    square roots, one division per pivot, unrolled; 0 if a pivot is not positive. The
+    operations of :func:`~manip.ik.fast.numpy_backend.ldl_solve` (sums in another order)."""
+    lines = [
+        f"/* A x = b by A = L D L^T, in place ({m} x {m}, row stride 6); 0 if a pivot is not",
+        " * positive (see manip.ik.fast.c_source._c_ldl_solve). */",
+        f"static inline int manip_ldl_solve{m}(double *restrict A, double *restrict b)",
+        "{",
+    ]
+    for j in range(m):
+        for k in range(j):
+            lines.append(f"    const double v{j}_{k} = A[{6 * j + k}] * d{k};")
+        pivot = f"A[{7 * j}]" + "".join(f" - A[{6 * j + k}] * v{j}_{k}" for k in range(j))
+        lines += [
+            f"    const double d{j} = {pivot};",
+            f"    if (!(d{j} > 0.0)) return 0;",
+            f"    const double i{j} = 1.0 / d{j};",
+        ]
+        for i in range(j + 1, m):
+            dot = f"A[{6 * i + j}]" + "".join(f" - A[{6 * i + k}] * v{j}_{k}" for k in range(j))
+            lines.append(f"    A[{6 * i + j}] = ({dot}) * i{j};")
+    for i in range(m):
+        rhs = f"b[{i}]" + "".join(f" - A[{6 * i + k}] * y{k}" for k in range(i))
+        lines.append(f"    const double y{i} = {rhs};")
+    for i in range(m - 1, -1, -1):
+        rhs = f"y{i} * i{i}" + "".join(f" - A[{6 * k + i}] * x{k}" for k in range(i + 1, m))
+        lines.append(f"    const double x{i} = {rhs};")
+    lines += [f"    b[{i}] = x{i};" for i in range(m)]
+    return "\n".join([*lines, "    return 1;", "}"])
+
+
 def c_source(plan: Plan) -> str:
     """C source of the IK kernel for a plan with a trace."""
     trace = plan.trace
     assert trace is not None
-    fkj = c_point_statements(trace, "q", ("T", "J"))
+    fkj = [_own_sincos(line) for line in c_point_statements(trace, "q", ("T", "J"))]
     return _C_TEMPLATE.substitute(
         abi=ABI,
         structure=trace.structure,
@@ -373,10 +518,15 @@ def c_source(plan: Plan) -> str:
         log3_branch=c_literal(LOG3_SYMMETRIC_BELOW),
         rows="\n".join(
             _C_ROW.substitute(
-                m=m, converged=CONVERGED, max_iter_status=MAX_ITER, stalled=STALLED
+                m=m, converged=CONVERGED, max_iter_status=MAX_ITER, stalled=STALLED,
+                ldl=_c_ldl_solve(m),
             )
             for m in (6, 3)
         ),
         converged=CONVERGED,
         group_solved=GROUP_SOLVED,
+        max_iter_status=MAX_ITER,
+        stalled=STALLED,
+        rotation_tol=c_literal(ROTATION_TOL),
+        target_stats=TARGET_STATS,
     )

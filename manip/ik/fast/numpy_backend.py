@@ -1,5 +1,5 @@
 """The batch DLS iteration in numpy: one vectorised Levenberg–Marquardt step per iteration over
-the rows still running, with the C kernel's Cholesky solve, clamping loop and integration (the
+the rows still running, with the C kernel's LDLᵀ solve, clamping loop and integration (the
 ``"numpy"`` backend, and the reference the compiled kernel is verified against)."""
 
 from __future__ import annotations
@@ -15,7 +15,7 @@ from manip.kinematics.batch import jacobian_batch
 from manip.model.context import KernelCache
 from manip.spatial import FloatArray
 
-__all__ = ["task_errors", "cholesky_solve", "integrate", "damped_step", "solve_numpy"]
+__all__ = ["task_errors", "ldl_solve", "integrate", "damped_step", "solve_numpy"]
 
 
 def task_errors(Tt: FloatArray, T: FloatArray, m: int) -> tuple[FloatArray, FloatArray]:
@@ -29,27 +29,32 @@ def task_errors(Tt: FloatArray, T: FloatArray, m: int) -> tuple[FloatArray, Floa
     return e, theta
 
 
-def cholesky_solve(A: FloatArray, b: FloatArray) -> tuple[FloatArray, np.ndarray]:
-    """Solve ``A x = b`` for each row by Cholesky (as the C code); ``(x, ok)``, ``ok`` False
-    where a pivot is not positive (those rows of ``x`` are meaningless)."""
+def ldl_solve(A: FloatArray, b: FloatArray) -> tuple[FloatArray, np.ndarray]:
+    """Solve ``A x = b`` for each row by ``A = L D Lᵀ`` (as the C code: no square roots);
+    ``(x, ok)``, ``ok`` False where a pivot is not positive (those rows of ``x`` are
+    meaningless)."""
     k, m = b.shape
     L = np.zeros_like(A)
+    d = np.ones((k, m))
     ok = np.ones(k, dtype=bool)
     inv = np.empty((k, m))
     for j in range(m):
-        d = A[:, j, j] - np.sum(L[:, j, :j] * L[:, j, :j], axis=1)
-        good = d > 0.0
+        v = L[:, j, :j] * d[:, :j]  # L_jk D_k
+        p = A[:, j, j] - np.sum(L[:, j, :j] * v, axis=1)
+        good = p > 0.0
         ok &= good
-        inv[:, j] = 1.0 / np.sqrt(np.where(good, d, 1.0))
+        d[:, j] = np.where(good, p, 1.0)
+        inv[:, j] = 1.0 / d[:, j]
         if j + 1 < m:
-            dots = np.sum(L[:, j + 1 :, :j] * L[:, j, None, :j], axis=2)
+            dots = np.sum(L[:, j + 1 :, :j] * v[:, None, :], axis=2)
             L[:, j + 1 :, j] = (A[:, j + 1 :, j] - dots) * inv[:, j, None]
     y = np.empty_like(b)
     for i in range(m):
-        y[:, i] = (b[:, i] - np.sum(L[:, i, :i] * y[:, :i], axis=1)) * inv[:, i]
+        y[:, i] = b[:, i] - np.sum(L[:, i, :i] * y[:, :i], axis=1)
+    y *= inv
     x = np.empty_like(b)
     for i in range(m - 1, -1, -1):
-        x[:, i] = (y[:, i] - np.sum(L[:, i + 1 :, i] * x[:, i + 1 :], axis=1)) * inv[:, i]
+        x[:, i] = y[:, i] - np.sum(L[:, i + 1 :, i] * x[:, i + 1 :], axis=1)
     return x, ok
 
 
@@ -111,7 +116,7 @@ def damped_step(
         hi: Upper limits ``(nq,)``.
 
     Returns:
-        ``(dq, ok)``: steps ``(k, nv)`` and whether every Cholesky factorisation succeeded.
+        ``(dq, ok)``: steps ``(k, nv)`` and whether every factorisation succeeded.
     """
     k, m, nv = Jw.shape
     Jw, b = Jw.copy(), b.copy()
@@ -126,7 +131,7 @@ def damped_step(
     pending = np.arange(k)
     while pending.size:
         Jp = Jw[pending]
-        y, good = cholesky_solve(G[pending] + lam2[pending], b[pending])
+        y, good = ldl_solve(G[pending] + lam2[pending], b[pending])
         ok[pending[~good]] = False
         pending, Jp, y = pending[good], Jp[good], y[good]
         free = ~fixed[pending]
