@@ -7,20 +7,32 @@ Both solvers time *this same path* (TOPP-RA through a thin ``AbstractGeometricPa
 that evaluates our spline) on *the same grid* (our grid's ``s`` values passed to TOPP-RA as
 ``gridpoints``), with the same velocity and acceleration limits (TOPP-RA's
 ``JointVelocityConstraint`` and ``JointAccelerationConstraint``, interpolation scheme, its
-default for accelerations), and optionally torque limits (``JointTorqueConstraint`` with
+default for accelerations), and with or without torque limits (``JointTorqueConstraint`` with
 ``pinocchio.rnea`` as the inverse dynamics, interpolation scheme on both sides; limits 1.5 × the
-path's peak gravity torque so that they bind). Timed: everything from the limits to a
-trajectory object (ours: :func:`time_optimal` returning a ``TimeParameterized``; TOPP-RA:
-building the constraints and ``TOPPRA``, then ``compute_trajectory`` with its
-``ParametrizeConstAccel``), median of repeated runs on one core. TOPP-RA is skipped with a
-message when it is not installed.
+path's peak gravity torque so that they bind). Per path and grid:
+
+* ``time_optimal(..., dense=False)``, the same discretised problem as TOPP-RA's (limits at the
+  grid points only): its duration is *the grid optimum*, TOPP-RA's duration is compared with it;
+* ``time_optimal(...)`` (``dense=True``, the default: limits held between grid points too),
+  its duration against the grid optimum, on the compiled and on the numpy passes;
+* the largest limit violation between grid points of ours (``dense=True``) and of TOPP-RA's
+  trajectory, ``max |value| / limit − 1`` over velocity, acceleration and (with torque limits)
+  torque, at 64 evenly spaced times in every grid interval of each trajectory and at its end
+  (torques by ``pinocchio.rnea``): ours must be ≤ 0.
+
+Timed: everything from the limits to a trajectory object (ours: :func:`time_optimal` returning
+a ``TimeParameterized``; TOPP-RA: building the constraints and ``TOPPRA``, then
+``compute_trajectory`` with its ``ParametrizeConstAccel``), the least of several runs on one
+core, ours and TOPP-RA's alternating. TOPP-RA is skipped with a message when it is not
+installed. Runs against any ``manip`` on ``PYTHONPATH`` (an older one too, for before/after).
 
 (b) Spline optimisation. 7-DOF Panda, 10 random waypoints (the middle 80 % of each range),
 :func:`manip.trajectory.optimize.optimize_spline` with ``objective="time"`` and the Panda's
 velocity limits (URDF) with Franka's published acceleration and jerk limits, no torque
 limits; "cold" builds the NLP (cache cleared first), "warm" reuses it for new waypoints.
 
-Run: ``python benchmarks/bench_trajectory.py [--quick] [--seeds N] [--variants]``.
+Run: ``python benchmarks/bench_trajectory.py [--quick] [--seeds N] [--grids 100,500]
+[--no-splines] [--variants]``.
 """
 
 from __future__ import annotations
@@ -79,14 +91,35 @@ def random_waypoints(robot: manip.Robot, m: int, seed: int) -> np.ndarray:
     return rng.uniform(lo + 0.1 * (hi - lo), hi - 0.1 * (hi - lo), size=(m, robot.nv))
 
 
-def median_time(repeats: int, fn, *args, **kwargs) -> tuple[float, object]:
-    times = []
-    out = None
+def least_time(repeats: int, fn, *args, **kwargs) -> tuple[float, object]:
+    """The least wall-clock time of ``repeats`` calls [s], and the last result."""
+    best, out = np.inf, None
     for _ in range(repeats):
         start = time.perf_counter()
         out = fn(*args, **kwargs)
-        times.append(time.perf_counter() - start)
-    return float(np.median(times)), out
+        best = min(best, time.perf_counter() - start)
+    return best, out
+
+
+def interval_times(t_grid: np.ndarray, per: int = 64) -> np.ndarray:
+    """``per`` evenly spaced times in every interval of ``t_grid``, and its end."""
+    f = np.arange(per) / per
+    return np.concatenate([(t_grid[:-1, None] + np.diff(t_grid)[:, None] * f).ravel(), t_grid[-1:]])
+
+
+def violation(q, qd, qdd, limits: Limits, robot=None, effort=None) -> float:
+    """``max |value| / limit − 1`` over velocity, acceleration and (with ``effort``) torque."""
+    ratios = [np.max(np.abs(qd) / limits.velocity), np.max(np.abs(qdd) / limits.acceleration)]
+    if effort is not None:
+        model, data = robot.model, robot.model.createData()
+        tau = np.array([pin.rnea(model, data, a, b, c) for a, b, c in zip(q, qd, qdd)])
+        ratios.append(np.max(np.abs(tau) / effort))
+    return float(max(ratios)) - 1.0
+
+
+def ours_violation(result, limits: Limits, robot=None, effort=None) -> float:
+    sample = result.trajectory.sample(interval_times(result.t))
+    return violation(sample.q, sample.qd, sample.qdd, limits, robot, effort)
 
 
 def toppra_wrapper(path):
@@ -138,8 +171,26 @@ def toppra_solve(path, grid, limits: Limits, robot=None, effort=None):
     instance = algo.TOPPRA(
         constraints, wrapped, gridpoints=grid, parametrizer="ParametrizeConstAccel"
     )
-    traj = instance.compute_trajectory()
-    return None if traj is None else float(traj.duration)
+    return instance.compute_trajectory()
+
+
+def toppra_violation(traj, limits: Limits, robot=None, effort=None) -> float:
+    """The violation of TOPP-RA's ``ParametrizeConstAccel`` trajectory, at 64 times in every
+    one of its grid intervals (its ``_ts``: the times of the grid points)."""
+    t = interval_times(np.asarray(traj._ts, dtype=float))
+    t = np.clip(t, 0.0, traj.duration)
+    return violation(traj(t), traj(t, 1), traj(t, 2), limits, robot, effort)
+
+
+def torque_limits(robot: manip.Robot, path, limits: Limits) -> tuple[Limits, np.ndarray]:
+    """Torque limits 1.5 × the path's peak gravity torque (at least 2 N·m)."""
+    s = np.linspace(0.0, path.duration, 400)
+    gravity = path_dynamics(robot, path.position(s), path.velocity(s), path.acceleration(s))[2]
+    effort = np.maximum(1.5 * np.abs(gravity).max(axis=0), 2.0)
+    lim = Limits(
+        limits.lower, limits.upper, limits.velocity, limits.acceleration, limits.jerk, effort
+    )
+    return lim, effort
 
 
 def timing_rows(name: str, seeds: int, grids: tuple[int, ...], repeats: int, torque: bool):
@@ -155,60 +206,61 @@ def timing_rows(name: str, seeds: int, grids: tuple[int, ...], repeats: int, tor
     limits = robot_limits(robot)
     rows = []
     for N in grids:
-        ratios, ours_t, numpy_t, peer_t, durations = [], [], [], [], []
-        dense_t, slowdowns = [], []
+        r = {k: [] for k in ("grid_ms", "dense_ms", "numpy_ms", "toppra_ms", "speed")}
+        r |= {k: [] for k in ("duration", "ratio", "agree", "ours_v", "toppra_v", "rounds")}
         for seed in range(seeds):
             path = chord_length_path(random_waypoints(robot, 8, seed))
-            lim, effort = limits, None
-            if torque:
-                s = np.linspace(0.0, path.duration, 400)
-                gravity = np.abs(
-                    path_dynamics(robot, path.position(s), path.velocity(s), path.acceleration(s))[
-                        2
-                    ]
-                ).max(axis=0)
-                effort = np.maximum(1.5 * gravity, 2.0)
-                lim = Limits(
-                    limits.lower,
-                    limits.upper,
-                    limits.velocity,
-                    limits.acceleration,
-                    limits.jerk,
-                    effort,
-                )
+            lim, effort = torque_limits(robot, path, limits) if torque else (limits, None)
             rob = robot if torque else None
             time_optimal(path, lim, robot=rob, grid=N, strict=True)  # load the compiled passes
-            # the same discretised problem as TOPP-RA: limits at the grid points only
-            t_ours, ours = median_time(
+            time_optimal(path, lim, robot=rob, grid=N, backend="numpy")
+            t_grid, grid = least_time(
                 repeats, time_optimal, path, lim, robot=rob, grid=N, dense=False
             )
-            t_np, _ = median_time(
-                repeats, time_optimal, path, lim, robot=rob, grid=N, backend="numpy", dense=False
+            t_dense = np.inf
+            t_peer, peer = np.inf, None
+            for _ in range(repeats):  # ours and TOPP-RA alternating
+                t, dense = least_time(1, time_optimal, path, lim, robot=rob, grid=N)
+                t_dense = min(t_dense, t)
+                if have_toppra:
+                    t, peer = least_time(1, toppra_solve, path, grid.s, lim, robot, effort)
+                    t_peer = min(t_peer, t)
+            t_np, _ = least_time(
+                max(1, repeats // 3), time_optimal, path, lim, robot=rob, grid=N, backend="numpy"
             )
-            # our default: slowed down where needed so the limits hold between grid points
-            t_dense, dense = median_time(repeats, time_optimal, path, lim, robot=rob, grid=N)
-            dense_t.append(t_dense)
-            slowdowns.append(dense.slowdown)
-            ours_t.append(t_ours)
-            numpy_t.append(t_np)
-            durations.append(ours.duration)
-            if have_toppra:
-                t_peer, peer = median_time(repeats, toppra_solve, path, ours.s, lim, robot, effort)
-                peer_t.append(t_peer)
-                ratios.append(ours.duration / peer if peer else np.nan)
+            r["grid_ms"].append(1e3 * t_grid)
+            r["dense_ms"].append(1e3 * t_dense)
+            r["numpy_ms"].append(1e3 * t_np)
+            r["duration"].append(dense.duration)
+            r["ratio"].append(dense.duration / grid.duration)
+            r["rounds"].append(getattr(dense, "rounds", 1))
+            r["ours_v"].append(ours_violation(dense, lim, robot, effort))
+            if have_toppra and peer is not None:
+                r["toppra_ms"].append(1e3 * t_peer)
+                r["speed"].append(t_dense / t_peer)
+                r["agree"].append(abs(float(peer.duration) / grid.duration - 1.0))
+                r["toppra_v"].append(toppra_violation(peer, lim, robot, effort))
+
+        def stat(key: str, fn, r=r) -> float:
+            return float(fn(r[key])) if r[key] else np.nan
+
         rows.append(
             {
                 "robot": name,
                 "torque": torque,
                 "N": N,
-                "duration": float(np.mean(durations)),
-                "ratio_mean": float(np.nanmean(ratios)) if ratios else np.nan,
-                "ratio_worst": float(np.nanmax(np.abs(np.array(ratios) - 1))) if ratios else np.nan,
-                "ours_ms": 1e3 * float(np.median(ours_t)),
-                "numpy_ms": 1e3 * float(np.median(numpy_t)),
-                "toppra_ms": 1e3 * float(np.median(peer_t)) if peer_t else np.nan,
-                "dense_ms": 1e3 * float(np.median(dense_t)),
-                "slowdown_worst": float(np.max(slowdowns)),
+                "duration": stat("duration", np.mean),
+                "ratio_mean": stat("ratio", np.mean),
+                "ratio_worst": stat("ratio", np.max),
+                "agree_worst": stat("agree", np.max),
+                "grid_ms": stat("grid_ms", np.median),
+                "dense_ms": stat("dense_ms", np.median),
+                "numpy_ms": stat("numpy_ms", np.median),
+                "toppra_ms": stat("toppra_ms", np.median),
+                "speed_worst": stat("speed", np.max),
+                "ours_v": stat("ours_v", np.max),
+                "toppra_v": stat("toppra_v", np.max),
+                "rounds": stat("rounds", np.max),
             }
         )
     return rows
@@ -216,17 +268,18 @@ def timing_rows(name: str, seeds: int, grids: tuple[int, ...], repeats: int, tor
 
 def print_timing(rows) -> None:
     print(
-        f"  {'robot':<10} {'torque':<6} {'N':>5} {'duration':>9} {'ours/TOPP-RA':>13} "
-        f"{'worst |r−1|':>11} {'ours':>9} {'ours numpy':>11} {'TOPP-RA':>9} {'speed-up':>9}"
-        f" {'dense':>9} {'slowdown':>9}"
+        f"  {'robot':<10} {'torque':<6} {'N':>5} {'duration':>9} {'dense/grid mean':>15} "
+        f"{'worst':>9} {'TOPP-RA/grid':>12} {'grid':>8} {'dense':>8} {'numpy':>8} "
+        f"{'TOPP-RA':>8} {'dense/TOPP-RA':>13} {'ours viol.':>10} {'TOPP-RA viol.':>13} "
+        f"{'rounds':>6}"
     )
     for r in rows:
-        speed = r["toppra_ms"] / r["ours_ms"] if np.isfinite(r["toppra_ms"]) else np.nan
         print(
             f"  {r['robot']:<10} {('yes' if r['torque'] else 'no'):<6} {r['N']:>5} "
-            f"{r['duration']:8.3f}s {r['ratio_mean']:13.6f} {r['ratio_worst']:11.2e} "
-            f"{r['ours_ms']:7.2f}ms {r['numpy_ms']:9.2f}ms {r['toppra_ms']:7.2f}ms {speed:8.1f}×"
-            f" {r['dense_ms']:7.2f}ms {r['slowdown_worst']:9.5f}"
+            f"{r['duration']:8.3f}s {r['ratio_mean']:15.6f} {r['ratio_worst']:9.6f} "
+            f"{r['agree_worst']:12.1e} {r['grid_ms']:6.2f}ms {r['dense_ms']:6.2f}ms "
+            f"{r['numpy_ms']:6.2f}ms {r['toppra_ms']:6.2f}ms {r['speed_worst']:13.2f} "
+            f"{r['ours_v']:10.1e} {r['toppra_v']:13.1e} {r['rounds']:6.0f}"
         )
 
 
@@ -288,21 +341,29 @@ def print_splines(rows) -> None:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--quick", action="store_true", help="2 seeds, fewer repeats")
+    parser.add_argument("--quick", action="store_true", help="2 paths, fewer repeats")
     parser.add_argument("--seeds", type=int, default=5, help="random paths per robot and grid")
+    parser.add_argument("--grids", default="100,500,1000", help="grid sizes, comma-separated")
+    parser.add_argument("--no-splines", action="store_true", help="skip (b)")
     parser.add_argument("--variants", action="store_true", help="more spline configurations")
     parser.add_argument("--keep-openblas-env", action="store_true")
     args = parser.parse_args()
     seeds = 2 if args.quick else args.seeds
-    repeats = 3 if args.quick else 9
+    repeats = 3 if args.quick else 7
+    grids = tuple(int(g) for g in args.grids.split(","))
     pin_one_core()
-    print("(a) time-optimal timing of the same path on the same grid, ours vs TOPP-RA, one core")
+    print(
+        "(a) time-optimal timing of the same path on the same grid, ours vs TOPP-RA, one core\n"
+        "    (dense/grid: our default against the grid optimum; times: least of "
+        f"{repeats}, median over {seeds} paths; dense/TOPP-RA and violations: worst path)"
+    )
     rows = []
-    for name in ROBOTS:
-        rows += timing_rows(name, seeds, (100, 500, 1000), repeats, torque=False)
-    for name in ROBOTS:
-        rows += timing_rows(name, seeds, (500,), repeats, torque=True)
+    for torque in (False, True):
+        for name in ROBOTS:
+            rows += timing_rows(name, seeds, grids, repeats, torque=torque)
     print_timing(rows)
+    if args.no_splines:
+        return
     print("\n(b) 7-DOF spline optimisation through 10 waypoints, objective 'time', one core")
     print_splines(spline_rows(5 if args.quick else 10, args.variants))
 

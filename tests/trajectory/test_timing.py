@@ -26,8 +26,8 @@ from manip.trajectory.timing import (
     time_optimal_through,
 )
 
-#: Grid-dependent tolerance of the limits between grid points, at 500 intervals (the error
-#: shrinks as O(Δ²); measured ≤ 3e-4 on these paths).
+#: Grid-dependent tolerance of the limits between grid points with ``dense=False``, at 500
+#: intervals (the error shrinks as O(Δ²); measured ≤ 3e-4 on these paths).
 BETWEEN_GRID_POINTS = 1e-3
 
 
@@ -131,8 +131,11 @@ def test_limits_respected_between_grid_points(spline_path, backend: str) -> None
     lim = limits(7, v, a)
     result = time_optimal(spline_path, lim, grid=500, backend=backend)
     check = result.trajectory.check_limits(lim, samples=20001)
-    assert check.ratios["velocity"].max() <= 1 + BETWEEN_GRID_POINTS
-    assert check.ratios["acceleration"].max() <= 1 + BETWEEN_GRID_POINTS
+    assert check.ratios["velocity"].max() <= 1 + 1e-12  # dense=True: between them too
+    assert check.ratios["acceleration"].max() <= 1 + 1e-12
+    grid_only = time_optimal(spline_path, lim, grid=500, backend=backend, dense=False)
+    loose = grid_only.trajectory.check_limits(lim, samples=20001)
+    assert loose.ratios["acceleration"].max() <= 1 + BETWEEN_GRID_POINTS
     # at the grid points themselves (constant s̈ per interval) the limits hold to rounding
     traj = result.trajectory
     grid_t = result.t
@@ -451,7 +454,8 @@ def test_collocation_scheme_is_faster_but_looser(spline_path) -> None:
 
 def test_dense_default_meets_the_limits_between_grid_points() -> None:
     # A quintic-shaped path (q' = 0 at both ends) on a coarse grid: the grid solution exceeds
-    # the acceleration limit between grid points; the default slows it down just enough.
+    # the acceleration limit between grid points; the default slows it down where it must
+    # (cuts in the intervals that break a limit), and a uniform factor only for what is left.
     from manip.trajectory import quintic
 
     q0, q1 = np.zeros(3), np.array([1.0, -0.5, 2.0])
@@ -465,8 +469,9 @@ def test_dense_default_meets_the_limits_between_grid_points() -> None:
     check = safe.trajectory.check_limits(lim, samples=20001)
     assert check.ratios["velocity"].max() <= 1 + 1e-9
     assert check.ratios["acceleration"].max() <= 1 + 1e-9
-    assert safe.slowdown > 1.0
-    assert safe.duration == pytest.approx(grid_only.duration * safe.slowdown, rel=1e-9)
+    assert safe.cuts > 0 and safe.rounds > 1
+    assert 1.0 < safe.slowdown < 1.0 + 1e-4
+    assert grid_only.duration < safe.duration < 1.01 * grid_only.duration
     # and it is still near the optimum: the straight line's synchronised LSPB
     from manip.trajectory.blends import lspb
 

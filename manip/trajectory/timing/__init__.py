@@ -13,18 +13,23 @@ and TOPP-RA's two passes are solved exactly, stage by stage, in closed form.
 * :mod:`.constraints`: velocity, acceleration and torque limits as rows in ``(u, x)``, the
   schemes that impose them, and which limit is active;
 * :mod:`.passes`: the backward and forward passes in numpy, and why they fail;
-* :mod:`.compiled`: the same passes in C, built, cached and verified by
-  :mod:`manip.codegen.toolchain`;
-* :mod:`.dense`: the uniform slow-down that makes the limits hold between grid points;
+* :mod:`.dense`: the limits between grid points, as polynomial rows the passes can take as
+  cuts; :mod:`.peaks`: each limit's peak in every interval; :mod:`.check`: the peaks against
+  the path itself;
+* :mod:`.tighten`: where a limit breaks between grid points, a cut there and the passes again
+  (``dense=True``, the default: the timing slows down only where it must);
+* :mod:`.c_source`: the passes and that loop in C; :mod:`.compiled`: built, cached and
+  verified against the numpy code by :mod:`manip.codegen.toolchain`;
 * :mod:`.result`: :class:`TimeOptimalResult`;
 * :mod:`.solve`: :func:`time_optimal`; :mod:`.waypoints`: :func:`chord_length_path` and
   :func:`time_optimal_through`.
 
 No timing meeting the limits is a status on the result (``feasible``, ``status``, ``reason``,
 ``s_infeasible``), not an exception, unless ``strict=True``
-(:class:`~manip.errors.TimingInfeasible`). On the same path and grid the durations agree with
-TOPP-RA's to 2e-8 relative (``benchmarks/bench_trajectory.py``; times in
-``benchmarks/README.md``).
+(:class:`~manip.errors.TimingInfeasible`). On the same path and grid, with ``dense=False``, the
+durations agree with TOPP-RA's to 4e-8 relative; with ``dense=True`` the limits hold between
+the grid points too, where TOPP-RA's break them (``benchmarks/bench_trajectory.py``; figures
+in ``benchmarks/README.md``).
 """
 
 from __future__ import annotations

@@ -82,9 +82,12 @@ class PathSamples:
         return out
 
 
-def sample_path(path: Trajectory, grid: int | ArrayLike | None) -> PathSamples:
-    """The grid (:func:`path_grid`) and ``q'``, ``q''`` on it, one-sided at breakpoints."""
-    s, found = path_grid(path, grid)
+def sample_path(
+    path: Trajectory, grid: int | ArrayLike | None, *, breakpoints: bool = False
+) -> PathSamples:
+    """The grid (:func:`path_grid`, ``breakpoints`` as there) and ``q'``, ``q''`` on it,
+    one-sided at breakpoints."""
+    s, found = path_grid(path, grid, breakpoints=breakpoints)
     left_idx, qs_left, qss_left = left_limits(path, s)
     return PathSamples(
         s=s,
@@ -97,7 +100,9 @@ def sample_path(path: Trajectory, grid: int | ArrayLike | None) -> PathSamples:
     )
 
 
-def path_grid(path: Trajectory, grid: int | ArrayLike | None) -> tuple[FloatArray, FloatArray]:
+def path_grid(
+    path: Trajectory, grid: int | ArrayLike | None, *, breakpoints: bool = False
+) -> tuple[FloatArray, FloatArray]:
     """The grid and the path's corners (breakpoints where q' jumps) on it.
 
     An integer grid puts the path's breakpoints on grid points and spreads the intervals over
@@ -109,6 +114,10 @@ def path_grid(path: Trajectory, grid: int | ArrayLike | None) -> tuple[FloatArra
         path: The path ``q(s)``.
         grid: Number of intervals (default :data:`DEFAULT_GRID`) or the ``s`` values (from 0
             to ``path.duration``; the corners are added).
+        breakpoints: Add all the inner breakpoints of a :class:`PiecewisePolynomial` path to
+            ``s`` values, not only its corners (for ``dense``: a breakpoint inside an interval
+            puts a kink in the limits there, which the dense check's polynomials cannot
+            follow). An integer grid has them already.
 
     Returns:
         ``(s, corners)``.
@@ -147,6 +156,11 @@ def path_grid(path: Trajectory, grid: int | ArrayLike | None) -> tuple[FloatArra
         s[0], s[-1] = 0.0, s_end
         if found.size:
             s = np.union1d(s, found)
+        if breakpoints and isinstance(path, PiecewisePolynomial):
+            knots = np.asarray(path.breakpoints(), dtype=float)[1:-1]
+            pos = np.clip(np.searchsorted(s, knots), 1, s.size - 1)
+            gap = np.minimum(np.abs(knots - s[pos - 1]), np.abs(s[pos] - knots))
+            s = np.union1d(s, knots[gap > 1e-9 * scale])  # not next to a grid point
     return s, found
 
 
@@ -222,21 +236,29 @@ def left_limits(path: Trajectory, s: FloatArray) -> tuple[np.ndarray, FloatArray
 
 
 # ---------------------------------------------------------------------- resource limits
-def grid_bytes(intervals: float, dof: int, columns: int) -> float:
+def grid_bytes(intervals: float, dof: int, columns: int, *, cuts: int | None = None) -> float:
     """Bytes of :func:`~manip.trajectory.timing.time_optimal` on ``intervals`` grid intervals
     with ``columns`` limit columns per stage (acceleration and torque limits, twice for the
-    interpolation scheme): the larger of the passes (slab pairs, 8 (6 K² + 12 K)) and the dense
-    check (24 times per interval, 8 (8 dof + 4) each), plus the path data (8 × 30 dof); measured
-    ≈ 10 KB per interval for 6 joints."""
+    interpolation scheme): the passes (slab pairs, 8 (6 K² + 12 K)) plus the path data
+    (8 × 30 dof), measured ≈ 10 KB per interval for 6 joints; with ``cuts`` (the most cuts
+    in a stage, for ``dense=True``) the limits between grid points too: their polynomials and
+    samples (6 × 5 per limit column), the peak search's samples (12 × 9 per column), up to
+    three columns per joint, and the stages' slabs with room for the cuts (4 per column)."""
     passes = 6 * columns**2 + 12 * columns
-    dense = 24 * (8 * dof + 4)
-    return 8.0 * float(intervals) * (max(passes, dense) + 30 * dof)
+    extra = 0 if cuts is None else (6 * 5 + 12 * 9) * 3 * dof + 4 * (columns + cuts)
+    return 8.0 * float(intervals) * (passes + extra + 30 * dof)
 
 
 def check_grid(
-    path: Trajectory, grid: Any, limits: Limits, robot: Robot | None, scheme: str
+    path: Trajectory,
+    grid: Any,
+    limits: Limits,
+    robot: Robot | None,
+    scheme: str,
+    cuts: int | None = None,
 ) -> None:
-    """Refuse a grid over the limits in force before it is made.
+    """Refuse a grid over the limits in force before it is made (``cuts``: as for
+    :func:`grid_bytes`).
 
     Raises:
         ResourceLimitExceeded: more grid intervals than the sample limit, or their arrays
@@ -246,13 +268,13 @@ def check_grid(
         count = DEFAULT_GRID if grid is None else integer(grid, "grid (intervals)", minimum=2)
         intervals = float(count) + path.breakpoints().size
     else:
-        intervals = float(np.size(grid))
+        intervals = float(np.size(grid)) + (path.breakpoints().size if cuts is not None else 0)
     columns = int(np.sum(np.isfinite(limits.acceleration)))
     if robot is not None:
         columns += int(np.sum(np.isfinite(limits.effort)))
     columns *= 2 if scheme == "interpolation" else 1
     require_count(intervals, "grid intervals of a time-optimal timing")
     require_memory(
-        grid_bytes(intervals, path.dof, columns),
+        grid_bytes(intervals, path.dof, columns, cuts=cuts),
         f"a time-optimal timing on {format_count(intervals)} grid intervals",
     )

@@ -11,8 +11,12 @@ not depend on ``K_{i+1}`` and are formed for all stages at once (:func:`static_b
 loop over the stages only takes the minimum of a few lines in ``hi_{i+1}`` / ``lo_{i+1}``
 (:func:`prune` keeps the lines of the envelope). The forward pass is greedy: from ``x_0`` it
 takes, at each stage, the largest ``y`` the slabs and ``K_{i+1}`` allow (a 1-D bound in closed
-form). No safety factor is applied to the velocities (TOPP-RA shrinks each step by 0.01 % to
-stay inside its LP solver's tolerance).
+form). No safety factor is applied to the speeds. TOPP-RA (0.6.10,
+``toppra/algorithm/reachabilitybased/reachability_algorithm.py``) shrinks each forward step to
+``x_next = max(x_next − TINY, 0.9999 x_next)`` with ``TINY = 1e-8`` (``toppra/constants.py``)
+before clipping it into the controllable set, to stay inside its LP solver's tolerance: it
+takes the larger of the two, so ``x = ṡ²`` loses ``1e-8`` (absolute) wherever ``x > 1e-4``,
+and 0.01 % only below.
 
 When no timing meets the limits the passes return an :class:`Infeasibility` (where, and why)
 instead of a timing; :mod:`.compiled` runs the same passes in C and is checked against these.
@@ -35,6 +39,7 @@ __all__ = [
     "infeasibility",
     "failed",
     "stage_slabs",
+    "normalised",
     "static_bounds",
     "prune",
     "numpy_passes",
@@ -54,8 +59,9 @@ class Infeasibility:
     """Why no timing meets the limits.
 
     Attributes:
-        kind: One of :data:`INFEASIBLE_KINDS`, or ``"stalled"`` (zero speed at both ends of a
-            grid interval).
+        kind: One of :data:`INFEASIBLE_KINDS`, ``"stalled"`` (zero speed at both ends of a
+            grid interval) or ``"between-grid"`` (with ``dense``: a limit broken between grid
+            points that slowing down cannot meet).
         stage: The grid interval where it was found.
         s: Path parameter there.
         reason: One sentence.
@@ -151,11 +157,22 @@ def stage_slabs(rows: LimitRows, delta: FloatArray, scheme: str) -> tuple[FloatA
         c.append(two_d * rows.gamma_end)
     a_, b_, c_ = (np.concatenate(v, axis=1) for v in (a, b, c))
     lam = np.tile(rows.lam, len(a))
-    l_ = two_d * lam[None, :]
-    norm = np.hypot(a_, b_)
-    norm = np.where(b_ < 0, -norm, norm)
+    return normalised(a_, b_, c_, two_d * lam[None, :])
+
+
+def normalised(
+    a: FloatArray, b: FloatArray, c: FloatArray, l_: FloatArray
+) -> tuple[FloatArray, ...]:
+    """The slabs ``|a x + b y + c| ≤ l`` scaled so that ``b ≥ 0`` and ``hypot(a, b) = 1``
+    (rows with ``a = b = 0`` keep ``a = b = 0``), as the passes expect them."""
+    norm = np.hypot(a, b)
+    norm = np.where(b < 0, -norm, norm)
     norm[norm == 0] = 1.0
-    return a_ / norm, b_ / norm, c_ / norm, l_ / np.abs(norm)
+    return a / norm, b / norm, c / norm, l_ / np.abs(norm)
+
+
+#: Stages whose slab pairs :func:`static_bounds` forms at once (its arrays are (stages, K, K)).
+CHUNK = 256
 
 
 def static_bounds(a: FloatArray, b: FloatArray, c: FloatArray, l_: FloatArray) -> tuple:
@@ -163,11 +180,23 @@ def static_bounds(a: FloatArray, b: FloatArray, c: FloatArray, l_: FloatArray) -
 
     Each pair (lower bound on y from slab k1, upper bound from slab k2) gives
     ``(b1 a2 − b2 a1) x ≤ b2 (l1 + c1) + b1 (l2 − c2)``; with unit normals ``|D| ≤ 1`` is the
-    sine of the angle between the slabs, so parallel slabs are ``|D| ≤ 1e-12``.
+    sine of the angle between the slabs, so parallel slabs are ``|D| ≤ 1e-12``. The pairs are
+    formed :data:`CHUNK` stages at a time.
 
     Returns:
         ``(lo, hi, bad)``: the range, and whether a stage's slabs exclude every ``x``.
     """
+    n = a.shape[0]
+    if n > CHUNK:
+        parts = [
+            _static_bounds(a[i : i + CHUNK], b[i : i + CHUNK], c[i : i + CHUNK], l_[i : i + CHUNK])
+            for i in range(0, n, CHUNK)
+        ]
+        return tuple(np.concatenate([p[j] for p in parts]) for j in range(3))
+    return _static_bounds(a, b, c, l_)
+
+
+def _static_bounds(a: FloatArray, b: FloatArray, c: FloatArray, l_: FloatArray) -> tuple:
     n = a.shape[0]
     lo = np.zeros(n)
     bad = np.zeros(n, dtype=bool)

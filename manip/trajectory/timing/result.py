@@ -17,8 +17,10 @@ __all__ = ["STATUSES", "TimeOptimalResult"]
 #: not: ``"no-speed"`` (no path speed meets the limits at a grid point, e.g. a torque limit
 #: below gravity), ``"cannot-stop"`` (the limits cannot bring the arm to the end speed in
 #: time), ``"start-speed"`` (the start speed is outside the controllable set), ``"stalled"``
-#: (zero speed at both ends of a grid interval: a finer grid may help).
-STATUSES = ("optimal", "no-speed", "cannot-stop", "start-speed", "stalled")
+#: (zero speed at both ends of a grid interval: a finer grid may help), ``"between-grid"``
+#: (with ``dense``: a torque limit below gravity's is broken between grid points and slowing
+#: down cannot meet it: a finer grid may help).
+STATUSES = ("optimal", "no-speed", "cannot-stop", "start-speed", "stalled", "between-grid")
 
 
 @dataclass(frozen=True)
@@ -53,8 +55,14 @@ class TimeOptimalResult:
         scheme: ``"interpolation"`` or ``"collocation"``.
         torque: Whether torque limits were part of the problem.
         backend: Which passes ran: ``"compiled"`` or ``"numpy"``.
-        slowdown: Uniform slow-down applied so that the limits hold between grid points too
-            (1 when they already did, or with ``dense=False``, or when infeasible).
+        slowdown: Uniform slow-down applied last, with ``dense``, to the locally tightened
+            timing (:mod:`~manip.trajectory.timing.tighten`): what the cuts leave (typically
+            ≤ 1 + 1e-5), plus 1e-12 for rounding (1 with ``dense=False`` or when infeasible).
+        rounds: How many times the passes ran (1 with ``dense=False``; more when limits broken
+            between grid points were added as cuts and the passes solved again; 1 when
+            infeasible).
+        cuts: How many limits at points between grid points were added (0 with
+            ``dense=False``).
         feasible: Whether a timing meets the limits.
         status: ``"optimal"`` or why not (:data:`STATUSES`).
         reason: Why not, in one sentence (``""`` when feasible).
@@ -76,6 +84,8 @@ class TimeOptimalResult:
     torque: bool
     backend: str = "numpy"
     slowdown: float = 1.0
+    rounds: int = 1
+    cuts: int = 0
     feasible: bool = True
     status: str = "optimal"
     reason: str = ""
@@ -120,6 +130,8 @@ class TimeOptimalResult:
             "scheme": self.scheme,
             "torque": self.torque,
             "slowdown": self.slowdown,
+            "rounds": self.rounds,
+            "cuts": self.cuts,
             "s": self.s.tolist(),
             "sd": self.sd.tolist(),
             "sdd": self.sdd.tolist(),

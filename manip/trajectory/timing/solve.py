@@ -3,8 +3,9 @@
 The steps: the grid and the path's derivatives on it (:mod:`.grid`), the limits as rows
 linear in ``x = ṡ²`` and ``u = s̈`` (:mod:`.constraints`, torques by :mod:`.torque`), the two
 reachability passes (:mod:`.compiled` when a C compiler builds them, else :mod:`.passes`),
-the timing law (``s(t)`` quadratic on each interval), and the dense check (:mod:`.dense`).
-Bad input raises; a problem no timing can meet is a status on the result
+with ``dense`` the limits between grid points (:mod:`.dense`, :mod:`.peaks`, :mod:`.check`)
+enforced by cuts where they break (:mod:`.tighten`), and the timing law (``s(t)`` quadratic
+on each interval). Bad input raises; a problem no timing can meet is a status on the result
 (:attr:`TimeOptimalResult.feasible`), or :class:`~manip.errors.TimingInfeasible` with
 ``strict=True``.
 
@@ -17,7 +18,10 @@ motion.
 
 from __future__ import annotations
 
+import math
 import time
+from collections.abc import Callable
+from dataclasses import replace
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -26,25 +30,27 @@ from numpy.typing import ArrayLike
 from manip.errors import InvalidInput, TimingInfeasible
 from manip.spatial import FloatArray
 from manip.trajectory.base import Limits, PiecewisePolynomial, TimeParameterized, Trajectory
-from manip.trajectory.timing.compiled import call_passes, compiled_passes
+from manip.trajectory.timing.check import Check, verify
+from manip.trajectory.timing.compiled import call_dense, call_passes, compiled_passes
 from manip.trajectory.timing.constraints import (
     SCHEMES,
-    LimitRows,
     active_limits,
     limit_rows,
     limit_usage,
     velocity_bounds,
 )
-from manip.trajectory.timing.dense import dense_factor
+from manip.trajectory.timing.dense import DenseRows, interval_rows
 from manip.trajectory.timing.grid import check_grid, sample_path
 from manip.trajectory.timing.passes import Infeasibility, Passes, numpy_passes, stage_slabs
+from manip.trajectory.timing.peaks import Peaks, numpy_peaks
 from manip.trajectory.timing.result import TimeOptimalResult
+from manip.trajectory.timing.tighten import MAX_CUTS, TOL, Tightened, refine, tighten
 from manip.validate import choice, flag, number
 
 if TYPE_CHECKING:  # pragma: no cover
     from manip.model.robot import Robot
 
-__all__ = ["BACKENDS", "time_optimal", "reachability"]
+__all__ = ["BACKENDS", "time_optimal", "stalls", "with_interior", "pass_solver"]
 
 #: Valid ``backend`` values: ``"auto"``, ``"compiled"`` (C passes), ``"numpy"``.
 BACKENDS = ("auto", "compiled", "numpy")
@@ -76,7 +82,8 @@ def time_optimal(
             of a timing problem (the path is fixed; jerk is impulsive, see the module notes).
         robot: The robot, for torque limits (inverse dynamics by Pinocchio).
         grid: Number of grid intervals (default :data:`~manip.trajectory.timing.DEFAULT_GRID`),
-            or the grid's ``s`` values (from 0 to ``path.duration``).
+            or the grid's ``s`` values (from 0 to ``path.duration``; the path's corners are
+            added, and with ``dense`` all breakpoints of a piecewise polynomial path).
         payload: Payload for the torques (:class:`manip.dynamics.Payload`, or a
             :class:`pinocchio.Inertia` in the tool frame).
         scheme: ``"interpolation"`` (limits at both ends of each interval) or
@@ -85,16 +92,20 @@ def time_optimal(
         end_speed: Path speed ``ṡ`` at the end (0: at rest).
         backend: ``"auto"`` (the compiled passes when a C compiler builds them, else numpy),
             ``"compiled"`` (raise without them) or ``"numpy"``.
-        dense: Make the velocity and acceleration limits hold between the grid points too.
-            The grid solution meets them at the grid points only; between them ``q̈ = q'' ṡ² +
-            q' s̈`` can exceed a limit by a little (up to 2 % measured on a quintic-shaped
-            path at 400 intervals, ≤ 3e-4 on chord-length splines at 500). With ``dense`` the
-            timing is checked at 8 points in every grid interval (the largest refined by a
-            local search) and, if needed, slowed down uniformly by the smallest factor that
-            brings every velocity and acceleration within its limit
-            (:attr:`TimeOptimalResult.slowdown`; 1.0005–1.003 at 500 intervals, 1.04 at
-            100 in ``benchmarks/bench_trajectory.py``). ``False`` keeps the grid solution
-            (what TOPP-RA returns for the same grid).
+        dense: Make the velocity, acceleration and torque limits hold between the grid
+            points too. The grid solution meets them at the grid points only; between them
+            ``q̈ = q' s̈ + q'' ṡ²`` bulges by ``O(Δ²)``. With ``dense`` every limit is followed
+            inside every interval; where one breaks, the limit at that point goes into that
+            interval's stage as a cut and the passes run again (:mod:`.tighten`), so the
+            timing slows down only where a limit was crossed. A uniform factor closes what
+            the cuts leave (:attr:`TimeOptimalResult.slowdown`, typically ≤ 1 + 1e-5; it
+            scales a start or end speed too). The result is the optimum of the problem with
+            the limits everywhere and ``s̈`` constant on each grid interval, to about that
+            factor; what it costs against the grid optimum, and how long it takes, is in
+            ``benchmarks/README.md``. Where the cuts would bring the timing to rest inside the
+            path (which a coarse grid can), the grid solution is slowed down uniformly
+            instead. ``False`` keeps the grid solution (what TOPP-RA returns for the same
+            grid).
         strict: Raise :class:`~manip.errors.TimingInfeasible` when no timing meets the limits
             instead of returning an infeasible result.
 
@@ -129,8 +140,8 @@ def time_optimal(
     end_speed = number(end_speed, "end_speed", minimum=0.0)
     if robot is not None and robot.nv != path.dof:
         raise InvalidInput(f"{robot.name} has {robot.nv} joints, the path has {path.dof}")
-    check_grid(path, grid, limits, robot, scheme)
-    samples = sample_path(path, grid)
+    check_grid(path, grid, limits, robot, scheme, MAX_CUTS if dense else None)
+    samples = sample_path(path, grid, breakpoints=dense)
     s = samples.s
     velocity = velocity_bounds(samples, limits)
     xv = velocity.xv
@@ -144,9 +155,26 @@ def time_optimal(
     )
     # a limit row that does not involve u or x (a joint at rest, no torque term) is either
     # always met or never
-    passes, used = reachability(
-        rows, s, xv, scheme, start_speed * start_speed, end_speed * end_speed, backend
-    )
+    slabs = stage_slabs(rows, np.diff(s), scheme)
+    run, dense_solve, used = pass_solver(s, xv, start_speed**2, end_speed**2, backend)
+    tightened, found = None, None
+    if dense:
+        between = interval_rows(
+            path, samples, rows, velocity, limits, robot=robot, payload=payload, torque=use_torque
+        )
+        tightened, found = dense_solve(slabs, between)
+        passes = tightened.passes
+        if passes.failure is None and stalls(passes.x):
+            # the cuts brought the greedy forward pass to rest inside the path (a coarse
+            # grid can): the grid solution, slowed down uniformly, instead
+            grid_passes = run(slabs)
+            if grid_passes.failure is None and not stalls(grid_passes.x):
+                peaks = numpy_peaks(between, grid_passes.x)
+                found = verify(between, grid_passes.x, peaks, TOL)
+                tightened = replace(tightened, passes=grid_passes, peaks=peaks, cuts=0)
+                passes = grid_passes
+    else:
+        passes = run(slabs)
     with np.errstate(invalid="ignore"):
         max_sd = np.sqrt(np.concatenate([passes.static_hi, [xv[-1]]]))
 
@@ -200,17 +228,28 @@ def time_optimal(
     trajectory = TimeParameterized(path, timing, method="time-optimal")
 
     usage_all, usage_labels = limit_usage(rows, xs, u, velocity, limits, scheme)
+    if tightened is not None and tightened.peaks is not None:
+        usage_all = with_interior(usage_all, usage_labels, between, tightened.peaks)
     usage, active = active_limits(usage_all, usage_labels)
     slowdown = 1.0
-    if dense:
-        factor = dense_factor(trajectory, limits, samples=max(2001, 16 * delta.size))
-        if factor > 1.0 + 1e-12:
-            slowdown = factor * (1.0 + 1e-12)
-            timing = timing.time_scaled(slowdown)
-            trajectory = TimeParameterized(path, timing, method="time-optimal")
-            t = t * slowdown
-            sd = sd / slowdown
-            u = u / slowdown**2
+    if found is not None and found.worst > 1.0 - 1e-12:
+        # what the cuts left (≈ TOL in need): a uniform factor, with 1e-12 for rounding
+        slowdown = math.sqrt(found.worst) * (1.0 + 1e-12)
+        if not math.isfinite(slowdown):
+            return infeasible(
+                Infeasibility(
+                    "between-grid",
+                    int(np.searchsorted(s, found.where, side="right") - 1),
+                    found.where,
+                    f"{found.label} cannot be met at s = {found.where:.6g}, between grid "
+                    "points (refine the grid)",
+                )
+            )
+        timing = timing.time_scaled(slowdown)
+        trajectory = TimeParameterized(path, timing, method="time-optimal")
+        t = t * slowdown
+        sd = sd / slowdown
+        u = u / slowdown**2
     return TimeOptimalResult(
         trajectory=trajectory,
         duration=float(t[-1]),
@@ -227,46 +266,96 @@ def time_optimal(
         torque=use_torque,
         backend=used,
         slowdown=slowdown,
+        rounds=tightened.rounds if tightened is not None else 1,
+        cuts=tightened.cuts if tightened is not None else 0,
     )
 
 
-def reachability(
-    rows: LimitRows,
-    s: FloatArray,
-    xv: FloatArray,
-    scheme: str,
-    x_start: float,
-    x_end: float,
-    backend: str,
-) -> tuple[Passes, str]:
-    """Backward (controllable sets) and forward (greedy) passes on the chosen backend.
+def stalls(x: FloatArray) -> bool:
+    """Whether the speed is zero at both ends of some grid interval (``x = ṡ²``)."""
+    return bool(np.any(np.sqrt(x[:-1]) + np.sqrt(x[1:]) <= 0))
+
+
+def with_interior(
+    usage: FloatArray, labels: list[str], rows: DenseRows, peaks: Peaks
+) -> FloatArray:
+    """Per interval and limit, the larger of the usage at the grid points and inside (the
+    peaks of ``dense``; a velocity's ``|q'² x − v²/2| / (v²/2)`` read back as ``|q̇| / v``).
 
     Args:
-        rows: The acceleration and torque limits.
+        usage: :func:`~.constraints.limit_usage`'s columns, shape (N, n_limits).
+        labels: Their labels.
+        rows: The limits between grid points.
+        peaks: The solution's peaks, shape (N, K).
+
+    Returns:
+        The combined usage, shape (N, n_limits).
+    """
+    out = usage.copy()
+    where = {label: j for j, label in enumerate(labels)}
+    inside = np.where(
+        rows.upper, np.sqrt(np.clip(0.5 * (peaks.usage + 1.0), 0.0, None)), peaks.usage
+    )
+    for k, label in enumerate(rows.labels):
+        j = where.get(label)
+        if j is not None:
+            out[:, j] = np.maximum(out[:, j], inside[:, k])
+    return out
+
+
+def pass_solver(
+    s: FloatArray, xv: FloatArray, x_start: float, x_end: float, backend: str
+) -> tuple[
+    Callable[[tuple[FloatArray, ...]], Passes],
+    Callable[[tuple[FloatArray, ...], DenseRows], tuple[Tightened, Check | None]],
+    str,
+]:
+    """The passes on the chosen backend, as functions of the stage slabs: the backward
+    (controllable sets) and forward (greedy) passes, and the dense loop around them
+    (:mod:`.tighten`).
+
+    Args:
         s: The grid, shape (N + 1,).
         xv: Velocity bounds on ``x = ṡ²``, shape (N + 1,).
-        scheme: ``"interpolation"`` or ``"collocation"``.
         x_start: ``ṡ²`` at the start.
         x_end: ``ṡ²`` at the end.
         backend: ``"auto"``, ``"compiled"`` or ``"numpy"``.
 
     Returns:
-        ``(passes, backend used)``.
-
-    Raises:
-        InvalidInput: the limits leave the path speed unbounded.
+        ``(solve, dense, backend used)``: ``solve(slabs)`` gives the
+        :class:`~.passes.Passes`, ``dense(slabs, rows)`` the
+        :class:`~.tighten.Tightened` passes and their :class:`~.dense.Check`
+        (:func:`~.tighten.refine`); both raise InvalidInput when the limits leave the path
+        speed unbounded.
     """
-    slabs = stage_slabs(rows, np.diff(s), scheme)
     fn = None if backend == "numpy" else compiled_passes(required=backend == "compiled")
-    if fn is None:
-        passes = numpy_passes(slabs, s, xv, x_start, x_end)
-        used = "numpy"
-    else:
-        passes = call_passes(fn, slabs, s, xv, x_start, x_end)
-        used = "compiled"
-    if passes.failure is None and not np.all(np.isfinite(passes.x)):
-        raise InvalidInput(
-            "the limits do not bound the path speed (give a finite velocity, acceleration or "
-            "torque limit for a joint that moves)"
-        )
-    return passes, used
+
+    def bounded(passes: Passes) -> Passes:
+        if passes.failure is None and not np.all(np.isfinite(passes.x)):
+            raise InvalidInput(
+                "the limits do not bound the path speed (give a finite velocity, acceleration "
+                "or torque limit for a joint that moves)"
+            )
+        return passes
+
+    def solve(slabs: tuple[FloatArray, ...]) -> Passes:
+        if fn is None:
+            return bounded(numpy_passes(slabs, s, xv, x_start, x_end))
+        return bounded(call_passes(fn, slabs, s, xv, x_start, x_end))
+
+    def loop(
+        slabs: tuple[FloatArray, ...],
+        rows: DenseRows,
+        start: tuple[np.ndarray, tuple[FloatArray, ...]] | None,
+    ) -> Tightened:
+        if fn is None:
+            out = tighten(solve, numpy_peaks, slabs, rows, start=start)
+        else:
+            out = call_dense(fn, slabs, s, xv, x_start, x_end, rows, start)
+        bounded(out.passes)
+        return out
+
+    def dense(slabs: tuple[FloatArray, ...], rows: DenseRows) -> tuple[Tightened, Check | None]:
+        return refine(loop, slabs, rows)
+
+    return solve, dense, "numpy" if fn is None else "compiled"

@@ -24,7 +24,7 @@ from manip.validate import real_array
 if TYPE_CHECKING:  # pragma: no cover
     from manip.model.robot import Robot
 
-__all__ = ["MAPS_KEPT", "RNEA", "CompiledRNEA", "path_dynamics"]
+__all__ = ["MAPS_KEPT", "RNEA", "CompiledRNEA", "map_size", "path_dynamics"]
 
 
 def path_dynamics(
@@ -55,7 +55,8 @@ def path_dynamics(
     Without a payload and for arms whose joints all have one coordinate, the ``3 n`` RNEA
     evaluations run in one call of the CasADi mirror's RNEA compiled to C (equal to
     :func:`pinocchio.rnea` to 1e-10, 6× faster than a Python loop over it); otherwise, or
-    without a C compiler, a loop over :func:`pinocchio.rnea`.
+    without a C compiler, a loop over :func:`pinocchio.rnea`. The mapped call is padded to
+    :func:`map_size` columns.
     """
     import pinocchio as pin
 
@@ -69,14 +70,16 @@ def path_dynamics(
         )
     n = q.shape[0]
     zero = np.zeros_like(q)
-    batch = _compiled_rnea(robot, 3 * n) if payload is None and robot.nq == robot.nv else None
+    size = map_size(3 * n)
+    batch = _compiled_rnea(robot, size) if payload is None and robot.nq == robot.nv else None
     if batch is not None:
-        Q = np.concatenate([q, q, q]).T
-        V = np.concatenate([zero, zero, qs]).T
-        A = np.concatenate([zero, qs, qss]).T
+        pad = np.zeros((size - 3 * n, robot.nv))
+        Q = np.concatenate([q, q, q, pad]).T
+        V = np.concatenate([zero, zero, qs, pad]).T
+        A = np.concatenate([zero, qs, qss, pad]).T
         tau = np.asarray(batch(Q, V, A), dtype=float).T
         c = tau[:n]
-        return tau[n : 2 * n] - c, tau[2 * n :] - c, c
+        return tau[n : 2 * n] - c, tau[2 * n : 3 * n] - c, c
     model = _dynamics_model(robot, payload)
     data = model.createData()
     zero = np.zeros(robot.nv)
@@ -113,7 +116,15 @@ class CompiledRNEA:
 RNEA: CacheSlot[CompiledRNEA] = CacheSlot("trajectory.timing.rnea")
 
 #: How many mapped sizes are kept per robot.
-MAPS_KEPT = 8
+MAPS_KEPT = 24
+
+
+def map_size(columns: int) -> int:
+    """The mapped size used for ``columns`` RNEA evaluations: rounded up to a multiple of
+    the power of two ≥ columns / 8 (at least 64), so that calls of many sizes share a few
+    maps (a new map costs ≈ 10 ms) and at most ≈ 1/8 of the work is padding."""
+    step = max(64, 1 << max(0, (max(columns, 1) - 1).bit_length() - 3))
+    return -(-columns // step) * step
 
 
 def _build_rnea(robot: Robot) -> CompiledRNEA:
